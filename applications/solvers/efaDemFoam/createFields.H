@@ -1,0 +1,134 @@
+Info<< "Reading field p\n" << endl;
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+// Fluid volume fraction: 1 where there are no particles. Read if the case
+// has one (a restart of a coupled run), else uniform 1.
+Info<< "Reading/initialising fluid volume fraction alpha\n" << endl;
+volScalarField alpha
+(
+    IOobject
+    (
+        "alpha",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar("alpha", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
+
+// Superficial face flux alpha_f U_f . S_f: the volumetric flow rate, what
+// the turbulence model, function objects and users see as "phi". Read if
+// present (a restart, or the developed flow of a steady precursor).
+Info<< "Reading/calculating superficial face flux field phi\n" << endl;
+surfaceScalarField phi
+(
+    IOobject
+    (
+        "phi",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    alphaf*fvc::flux(U)
+);
+
+// Interstitial face flux U_f . S_f: kept as a field so that its old-time
+// value is available to the ddt flux correction.
+surfaceScalarField phic
+(
+    IOobject
+    (
+        "phic",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    phi/alphaf
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+singlePhaseTransportModel laminarTransport(U, phi);
+
+// Fluid density: p and the stresses are kinematic; rho converts particle
+// forces [N] into the kinematic momentum source, and stresses into Pa.
+const dimensionedScalar rho
+(
+    "rho",
+    dimDensity,
+    laminarTransport
+);
+
+autoPtr<incompressible::turbulenceModel> turbulence
+(
+    incompressible::turbulenceModel::New(U, phi, laminarTransport)
+);
+
+// Momentum exchange with the particle phase, per unit fluid mass:
+// explicit part particleForce [m/s2] and implicit drag coefficient
+// particleDragCoeff [1/s] (the source is particleForce - particleDragCoeff*U).
+// Zero while no particle cloud is coupled.
+volVectorField particleForce
+(
+    IOobject
+    (
+        "particleForce",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero)
+);
+
+volScalarField particleDragCoeff
+(
+    IOobject
+    (
+        "particleDragCoeff",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(inv(dimTime), Zero)
+);
+
+#include "createFvOptions.H"

@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Application
+    efaDemFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Transient incompressible PIMPLE solver for the fluid of the Erosion
+    Function Apparatus (EFA), written in the volume-averaged form of
+    unresolved CFD-DEM so that a particle cloud couples to it through the
+    fluid volume fraction alpha and a momentum exchange term.
+
+    Momentum ("model A" of CFD-DEM, Zhou et al. 2010, J. Fluid Mech. 661;
+    the form of CFDEMcoupling's modelType A):
+    \f[
+        \ddt{\alpha \vec U} + \div(\alpha \vec U \vec U)
+      - \div(\alpha \nu_{eff} (\grad \vec U + \grad \vec U^T - \tfrac{2}{3}
+        \div \vec U\, I))
+      = -\alpha \grad p + \vec f_p - K_p \vec U
+    \f]
+    \f[
+        \ddt{\alpha} + \div(\alpha \vec U) = 0
+    \f]
+
+    \vartable
+        \alpha  | fluid volume fraction (1 where there are no particles)
+        \vec U  | interstitial fluid velocity [m/s]
+        p       | kinematic pressure, p/rho [m2/s2]
+        \vec f_p| explicit particle momentum source [m/s2] (particleForce)
+        K_p     | implicit particle drag coefficient [1/s] (particleDragCoeff)
+    \endvartable
+
+    The turbulence model is OpenFOAM's incompressible one (kOmegaSST or any
+    other, from constant/turbulenceProperties), driven by the superficial
+    flux, so that OpenFOAM's wallShearStress and yPlus function objects work
+    unchanged. With alpha = 1 and no sources the equations are pimpleFoam's.
+
+    \heading Required fields
+    \plaintable
+        U       | Velocity [m/s]
+        p       | Kinematic pressure, p/rho [m2/s2]
+        alpha   | Fluid volume fraction [-] (optional, default 1)
+        \<turbulence fields\> | As required by user selection
+    \endplaintable
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient incompressible PIMPLE solver in volume-averaged CFD-DEM"
+        " form, for the Erosion Function Apparatus test of sand."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    turbulence->validate();
+
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // The particle phase enters through alpha, particleForce and
+        // particleDragCoeff; keep the face values in step with alpha.
+        alphaf = fvc::interpolate(alpha);
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                laminarTransport.correct();
+                turbulence->correct();
+            }
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Application
+    efaMoodyChart
+
+Group
+    grpErosionUtilities
+
+Description
+    The wall shear stress that the EFA experiment assigns to a mean flow
+    velocity (paper Eq. 1, tau = f rho v^2/8 with f from the Moody chart,
+    Colebrook-White), printed as OpenFOAM keyword/value lines in SI units.
+
+Usage
+    \b efaMoodyChart -velocity 0.35 -hydraulicDiameter 0.05 [OPTIONS]
+
+    Options:
+      - \par -velocity \<m/s\>
+        Mean velocity (required)
+      - \par -hydraulicDiameter \<m\>
+        Hydraulic diameter (required); for a rectangle a x b: 2ab/(a+b)
+      - \par -roughness \<m\>
+        Wall roughness (default 0: smooth)
+      - \par -nu \<m2/s\>
+        Kinematic viscosity (default 1e-6: water at 20 C)
+      - \par -rho \<kg/m3\>
+        Density (default 998.2: water at 20 C)
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "moodyChart.H"
+#include "IOstreams.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Wall shear stress of the EFA from the Moody chart (Colebrook-White):"
+        " tau = f rho v^2/8"
+    );
+    argList::noParallel();
+    argList::noBanner();
+    argList::noCheckProcessorDirectories();
+    argList::addOption("velocity", "m/s", "Mean velocity (required)");
+    argList::addOption
+    (
+        "hydraulicDiameter", "m", "Hydraulic diameter 4A/P (required)"
+    );
+    argList::addOption("roughness", "m", "Wall roughness (default 0)");
+    argList::addOption("nu", "m2/s", "Kinematic viscosity (default 1e-6)");
+    argList::addOption("rho", "kg/m3", "Density (default 998.2)");
+
+    argList args(argc, argv, false, false, false);
+
+    for (const word opt : {"velocity", "hydraulicDiameter"})
+    {
+        if (!args.found(opt))
+        {
+            FatalErrorInFunction
+                << "option -" << opt << " is required" << nl
+                << exit(FatalError);
+        }
+    }
+
+    const scalar v = args.get<scalar>("velocity");
+    const scalar Dh = args.get<scalar>("hydraulicDiameter");
+    const scalar roughness = args.getOrDefault<scalar>("roughness", 0);
+    const scalar nu = args.getOrDefault<scalar>("nu", 1e-6);
+    const scalar rho = args.getOrDefault<scalar>("rho", 998.2);
+
+    const scalar Re = mag(v)*Dh/nu;
+    const scalar f = moodyChart::frictionFactor(Re, roughness/Dh);
+    const scalar tau = moodyChart::wallShearStress(v, Dh, roughness, nu, rho);
+
+    Info<< "meanVelocity        " << v << ";" << nl
+        << "hydraulicDiameter   " << Dh << ";" << nl
+        << "roughness           " << roughness << ";" << nl
+        << "reynoldsNumber      " << Re << ";" << nl
+        << "frictionFactor      " << f << ";" << nl
+        << "wallShearStress     " << tau << ";   // Pa" << nl
+        << "frictionVelocity    " << std::sqrt(tau/rho) << ";   // m/s"
+        << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
