@@ -1,0 +1,184 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Application
+    micpCalibrate
+
+Group
+    grpMicpCohesionUtilities
+
+Description
+    MICP cementation calibration (paper Sec. 4.1): from the calcite
+    content CC and the grain size, the precipitation pattern, coating
+    thickness, bond radius and area, tensile strength, maximum tensile
+    force, and the cohesion energy density chi whose SJKR force at the
+    resting equilibrium of two grains (Hertz = SJKR) equals that force;
+    with the paper's chi = 9500 J/m^3 at 1.7 um overlap for comparison.
+    Printed as OpenFOAM 'keyword value;' lines in SI units.
+
+    -table: the paper's Fig. 4 correlation, chi against the SJKR normal
+    force at equilibrium of two grains, found by integrating the two
+    grains (Hertz-Mindlin + SJKR, twoParticleContact) until they rest.
+
+Usage
+    \b micpCalibrate [OPTIONS]
+
+    Options:
+      - \par -CC \<fraction\>  calcite content (default 0.0457)
+      - \par -D50 \<m\>  grain diameter (default 0.77e-3)
+      - \par -youngsModulus \<Pa\>  grain Young's modulus (default 5e7)
+      - \par -poissonsRatio \<-\>  (default 0.25)
+      - \par -restitution \<-\>  for -table (default 0.5)
+      - \par -dict \<file\>  micpCementation entries (see micpCementation.H)
+      - \par -table  print the chi - F_SJKR correlation
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "IFstream.H"
+#include "IStringStream.H"
+#include "micpCementation.H"
+#include "twoParticleContact.H"
+#include "mathematicalConstants.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("MICP cementation -> SJKR cohesion calibration");
+    argList::noParallel();
+    argList::noBanner();
+    argList::noCheckProcessorDirectories();
+    argList::addOption("CC", "fraction", "Calcite content (default 0.0457)");
+    argList::addOption("D50", "m", "Grain diameter (default 0.77e-3)");
+    argList::addOption("youngsModulus", "Pa", "Young's modulus (5e7)");
+    argList::addOption("poissonsRatio", "value", "Poisson's ratio (0.25)");
+    argList::addOption("restitution", "value", "Restitution (0.5)");
+    argList::addOption("dict", "file", "micpCementation dictionary");
+    argList::addBoolOption("table", "Print the chi - F_SJKR correlation");
+
+    argList args(argc, argv, false, false, false);
+
+    dictionary dict;
+    if (args.found("dict"))
+    {
+        IFstream is(args.get<fileName>("dict"));
+        dict = dictionary(is);
+    }
+    if (args.found("CC") || !dict.found("calciteContent"))
+    {
+        dict.set("calciteContent", args.getOrDefault<scalar>("CC", 0.0457));
+    }
+    if (args.found("D50") || !dict.found("grainDiameter"))
+    {
+        dict.set("grainDiameter", args.getOrDefault<scalar>("D50", 0.77e-3));
+    }
+
+    const scalar Y = args.getOrDefault<scalar>("youngsModulus", 5e7);
+    const scalar nu = args.getOrDefault<scalar>("poissonsRatio", 0.25);
+    const scalar e = args.getOrDefault<scalar>("restitution", 0.5);
+
+    const micpCementation cal(dict);
+
+    // The contact law of two sand grains, for Y* and for -table
+    auto lawDict = [&](const scalar chi)
+    {
+        OStringStream os;
+        os  << "contactModel hertzMindlin; cohesionModel sjkr;"
+            << " materials { sand { youngsModulus " << Y
+            << "; poissonsRatio " << nu << "; restitution " << e
+            << "; friction 0.5; cohesionEnergyDensity " << chi << "; } }";
+        IStringStream is(os.str());
+        return dictionary(is);
+    };
+
+    const contactLaw law0(lawDict(0));
+    const scalar Ystar = law0.pair(0, 0).effectiveYoungsModulus;
+    const scalar RI = cal.radiusI();
+    const scalar RJ = cal.radiusJ();
+    const scalar F = cal.maxTensileForce();
+
+    const scalar chi =
+        micpCementation::selfConsistentCohesionEnergyDensity(F, Ystar, RI, RJ);
+    const scalar dEq =
+        micpCementation::hertzOverlap(F, Ystar, cal.effectiveRadius());
+
+    // The paper's values (Sec. 4.1): chi = 9500 J/m^3 at 1.7 um overlap
+    const scalar paperChi = 9500;
+    const scalar paperOverlap = 1.7e-6;
+    const scalar paperArea = micpCementation::sjkrArea(RI, RJ, paperOverlap);
+
+    Info<< "calciteContent          " << cal.calciteContent() << ";" << nl
+        << "precipitationPattern    "
+        << micpCementation::precipitationPatternNames[cal.pattern()]
+        << ";" << nl
+        << "coatingThickness        " << cal.coatingThickness() << ";" << nl
+        << "bondRadius              " << cal.bondRadius() << ";" << nl
+        << "bondArea                " << cal.bondArea() << ";" << nl
+        << "tensileStrength         " << cal.tensileStrength() << ";" << nl
+        << "maxTensileForce         " << F << ";" << nl
+        << "effectiveYoungsModulus  " << Ystar << ";" << nl
+        << "equilibriumOverlap      " << dEq << ";" << nl
+        << "cohesionEnergyDensity   " << chi << ";" << nl
+        << "// paper: chi " << paperChi << " J/m3 at " << paperOverlap
+        << " m overlap" << nl
+        << "paperCohesionEnergyDensity " << paperChi << ";" << nl
+        << "paperSjkrAreaAtOverlap  " << paperArea << ";" << nl
+        << "paperSjkrForceAtOverlap " << paperChi*paperArea << ";" << nl
+        << "chiForMaxForceAtPaperOverlap " << F/paperArea << ";" << nl
+        << "youngsModulusForPaperOverlap "
+        << 2*(1 - sqr(nu))*0.75*F
+          /(std::sqrt(cal.effectiveRadius())*std::pow(paperOverlap, 1.5))
+        << ";" << nl;
+
+    if (args.found("table"))
+    {
+        const scalar m =
+            (4.0/3.0)*constant::mathematical::pi*pow3(RI)*2650;
+        const scalar mJ =
+            (4.0/3.0)*constant::mathematical::pi*pow3(RJ)*2650;
+
+        Info<< nl << "// Fig. 4: two grains integrated to rest" << nl
+            << "// chi [J/m3]   overlap [m]   F_SJKR [N]   time [s]" << nl
+            << "table" << nl << "(" << nl;
+
+        for (const scalar c : {1e3, 3e3, 9.5e3, 3e4, 1e5, 3e5, 1e6})
+        {
+            const contactLaw law(lawDict(c));
+            const twoParticleContact pair(law, 0, 0, RI, RJ, m, mJ);
+
+            // Start at half the small-overlap balance estimate
+            // (4/3) Y* sqrt(R*) d^(3/2) = 2 pi R* chi d; dt well below the
+            // contact time
+            const scalar Rs = cal.effectiveRadius();
+            const scalar d0 =
+                0.5*sqr(1.5*constant::mathematical::pi*c*std::sqrt(Rs)/Ystar);
+            const scalar tc =
+                2.87*std::pow(sqr(m/2)/(cal.effectiveRadius()*sqr(Ystar)), 0.2);
+            const twoParticleContact::restResult res =
+                pair.settle(d0, tc*1e-3, 0.5);
+
+            Info<< "    (" << c << " " << res.overlap << " "
+                << res.cohesionForce << " " << res.time << ")"
+                << (res.converged ? "" : "  // not at rest") << nl;
+        }
+        Info<< ");" << nl;
+    }
+
+    Info<< endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::cohesionModels::sjkr
+
+Group
+    grpMicpCohesion
+
+Description
+    Simplified JKR cohesion, LIGGGHTS 'cohesion sjkr'
+    (cohesion_model_sjkr.h), the model of the paper's Eq. 3:
+    \f[
+        F_{coh} = -\chi A \quad \text{along } e_n, \text{ while } d_n > 0
+    \f]
+    with A the area of the intersection circle of the two spheres
+    (pi a^2; Weisstein, MathWorld 'Sphere-Sphere Intersection'):
+    \f[
+        A = -\frac{\pi}{4}
+            \frac{(r-R_i-R_j)(r+R_i-R_j)(r-R_i+R_j)(r+R_i+R_j)}{r^2}
+    \f]
+    and for a wall \f$ A = \pi (R_i^2 - r^2) \f$, r the distance of the
+    centre to the wall. For small overlaps A = 2 pi R* d_n.
+    chi is the cohesionEnergyDensity of the material pair.
+
+    Beyond OpenFOAM's PairSpringSliderDashpot (which adds the same lens
+    area times one cloud-wide chi): chi per material pair, walls, and the
+    cohesion enters the Coulomb limit of the tangential spring as in
+    LIGGGHTS.
+
+Usage
+    \verbatim
+    cohesionModel   sjkr;   // chi: cohesionEnergyDensity per material/pair
+    \endverbatim
+
+SourceFiles
+    sjkr.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cohesionModels_sjkr_H
+#define cohesionModels_sjkr_H
+
+#include "cohesionModel.H"
+#include "contactGeometry.H"
+#include "contactHistory.H"
+#include "contactPairCoefficients.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cohesionModels
+{
+
+/*---------------------------------------------------------------------------*                            Class sjkr Declaration
+\*---------------------------------------------------------------------------*/
+
+class sjkr
+:
+    public cohesionModel
+{
+public:
+
+    // Static Member Functions
+
+        //- Area of the intersection circle of two spheres at distance r
+        inline static scalar contactArea
+        (
+            const scalar RI,
+            const scalar RJ,
+            const scalar r
+        )
+        {
+            return
+                -0.25*constant::mathematical::pi
+               *(r - RI - RJ)*(r + RI - RJ)*(r - RI + RJ)*(r + RI + RJ)
+               /(r*r);
+        }
+
+        //- Area of the intersection circle of a sphere with a plane at
+        //  distance r from its centre
+        inline static scalar wallContactArea(const scalar RI, const scalar r)
+        {
+            return constant::mathematical::pi*(RI*RI - r*r);
+        }
+
+        //- The SJKR area of a contact
+        inline static scalar contactArea(const contactGeometry& g)
+        {
+            return
+                g.wall
+              ? wallContactArea(g.radiusI, g.distance)
+              : contactArea(g.radiusI, g.radiusJ, g.distance);
+        }
+
+
+    //- The inline kernel
+    struct kernel
+    {
+        //- Cohesion part of the normal force, -chi A
+        inline scalar normalForce
+        (
+            const contactPairCoefficients& c,
+            const contactGeometry& g,
+            contactHistory&
+        ) const
+        {
+            return -c.cohesionEnergyDensity*contactArea(g);
+        }
+
+        //- The contact opened: nothing to do
+        inline void separate(contactHistory&) const
+        {}
+    };
+
+
+    //- Runtime type information
+    TypeName("sjkr");
+
+
+    // Constructors
+
+        //- Construct from the contact law dictionary
+        explicit sjkr(const dictionary&);
+
+
+    //- Destructor
+    virtual ~sjkr() = default;
+
+
+    // Member Functions
+
+        //- Which concrete model this is
+        virtual modelKind kind() const
+        {
+            return modelKind::sjkr;
+        }
+
+        //- The inline kernel
+        kernel makeKernel() const
+        {
+            return kernel();
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace cohesionModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

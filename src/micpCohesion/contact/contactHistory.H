@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::contactHistory
+
+Group
+    grpMicpCohesion
+
+Description
+    The state a contact carries from one time step to the next (stored by
+    the cloud per contact pair, as LIGGGHTS' contact_history): the
+    tangential spring (shear displacement) of the history model, the
+    rolling spring torque of the EPSD model, and the cemented bond of the
+    heterogeneous MICP cementation model.
+
+    Bond states (cementedBond model):
+    - none: the pair was not touching when cementation was applied, or
+      never bonded;
+    - intact: cemented; carries the bond's own cohesion energy density;
+    - broken: the bond has failed; it never re-forms (non-healing).
+
+SourceFiles
+    contactHistory.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactHistory_H
+#define contactHistory_H
+
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                       Class contactHistory Declaration
+\*---------------------------------------------------------------------------*/
+
+struct contactHistory
+{
+    // Public Data Types
+
+        //- State of the cemented bond of the pair
+        enum class bondState : unsigned char
+        {
+            none,
+            intact,
+            broken
+        };
+
+
+    // Public Data
+
+        //- Tangential spring: accumulated shear displacement xi [m]
+        vector shearDisplacement{Zero};
+
+        //- Rolling spring torque of the EPSD model, on i [N m]
+        vector rollingTorque{Zero};
+
+        //- Cohesion energy density of the cemented bond [J/m^3]
+        scalar bondCohesionEnergyDensity{0};
+
+        //- Bond state
+        bondState bond{bondState::none};
+
+
+    // Member Functions
+
+        //- Forget the springs (contact lost); the bond state is kept
+        inline void resetSprings()
+        {
+            shearDisplacement = Zero;
+            rollingTorque = Zero;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

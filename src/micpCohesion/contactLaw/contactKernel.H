@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::contactKernel
+
+Group
+    grpMicpCohesion
+
+Description
+    The complete contact law of one contact, composed at compile time from
+    a normal model, a cohesion model and a rolling model kernel (as
+    LIGGGHTS composes its contact models), so that the contact loop calls
+    it inline, without virtual call. Order as LIGGGHTS' surfacesIntersect:
+    \f[
+        F_n = k_n d_n - \gamma_n v_n + F_{coh}
+    \f]
+    then the history tangential spring (limit mu |F_n|), then rolling
+    resistance (limit mu_r R* |F_n|). A contact with d_n <= 0 gives no
+    force, clears its springs, and tells the cohesion model it opened
+    (a cemented bond breaks).
+
+SourceFiles
+    contactKernel.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactKernel_H
+#define contactKernel_H
+
+#include "tangentialHistory.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                        Class contactKernel Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class NormalKernel, class CohesionKernel, class RollingKernel>
+class contactKernel
+{
+    // Private Data
+
+        NormalKernel normal_;
+        CohesionKernel cohesion_;
+        RollingKernel rolling_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the three model kernels
+        contactKernel
+        (
+            const NormalKernel& normal,
+            const CohesionKernel& cohesion,
+            const RollingKernel& rolling
+        )
+        :
+            normal_(normal),
+            cohesion_(cohesion),
+            rolling_(rolling)
+        {}
+
+
+    // Member Functions
+
+        //- The cohesion kernel
+        const CohesionKernel& cohesion() const
+        {
+            return cohesion_;
+        }
+
+        //- Evaluate one contact: forces in f, history updated
+        inline void evaluate
+        (
+            const contactPairCoefficients& c,
+            const contactGeometry& g,
+            const scalar deltaT,
+            contactHistory& h,
+            contactForce& f
+        ) const
+        {
+            f = contactForce();
+
+            if (g.overlap <= 0)
+            {
+                h.resetSprings();
+                cohesion_.separate(h);
+                return;
+            }
+
+            contactStiffness k;
+            normal_.stiffness(c, g, k);
+
+            const scalar vn = g.relativeVelocity & g.normal;
+            const scalar Fcoh = cohesion_.normalForce(c, g, h);
+            const scalar Fn = k.kn*g.overlap - k.gamman*vn + Fcoh;
+
+            f.normalForce = Fn;
+            f.cohesionForce = Fcoh;
+            f.force = Fn*g.normal;
+
+            tangentialHistory::apply(c, g, k, Fn, deltaT, h, f);
+            rolling_.apply(c, g, k, Fn, deltaT, h, f);
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::contactModels::hertzMindlin
+
+Group
+    grpMicpCohesion
+
+Description
+    Hertz normal contact with restitution-based viscous damping and the
+    Mindlin history tangential spring, with the stiffness and damping
+    expressions of LIGGGHTS 'model hertz tangential history'
+    (normal_model_hertz.h, LIGGGHTS-PUBLIC 3.8; Di Renzo & Di Maio 2004,
+    Tsuji et al. 1992):
+    \f[
+        S_n = 2 Y^* \sqrt{R^* d_n}, \quad S_t = 8 G^* \sqrt{R^* d_n}
+    \f]
+    \f[
+        k_n = \frac{4}{3} Y^* \sqrt{R^* d_n}, \quad k_t = S_t
+    \f]
+    \f[
+        \gamma_n = -2\sqrt{5/6}\,\beta\sqrt{S_n m^*}, \quad
+        \gamma_t = -2\sqrt{5/6}\,\beta\sqrt{S_t m^*}
+    \f]
+    \f[
+        F_n = k_n d_n - \gamma_n v_n
+    \f]
+    A net attractive normal force is allowed (LIGGGHTS 'limitForce off').
+    Tangential part: tangentialHistory.H.
+
+    Beyond OpenFOAM's PairSpringSliderDashpot: per-material-pair Y*, G*
+    with different materials on either side (OpenFOAM: one material per
+    cloud, and its Y* = E/(2(1-nu^2)) is that of two equal materials),
+    damping from the restitution coefficient per pair (OpenFOAM: an
+    'alpha' to be calibrated), walls as partners of infinite radius and
+    mass, and an inline kernel without virtual call.
+
+Usage
+    \verbatim
+    contactModel    hertzMindlin;   // no coefficients: all per material
+    \endverbatim
+
+SourceFiles
+    hertzMindlin.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactModels_hertzMindlin_H
+#define contactModels_hertzMindlin_H
+
+#include "contactModel.H"
+#include "contactGeometry.H"
+#include "contactStiffness.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+
+/*---------------------------------------------------------------------------*                        Class hertzMindlin Declaration
+\*---------------------------------------------------------------------------*/
+
+class hertzMindlin
+:
+    public contactModel
+{
+public:
+
+    //- The inline contact kernel
+    struct kernel
+    {
+        //- Stiffness and damping of one contact
+        inline void stiffness
+        (
+            const contactPairCoefficients& c,
+            const contactGeometry& g,
+            contactStiffness& k
+        ) const
+        {
+            // LIGGGHTS normal_model_hertz.h; sqrt(5/6) = 0.91287092917527685
+            constexpr scalar twoSqrtFiveSixths = 2*0.91287092917527685;
+
+            const scalar sqrtRd = std::sqrt(g.effectiveRadius*g.overlap);
+            const scalar Sn = 2*c.effectiveYoungsModulus*sqrtRd;
+            const scalar St = 8*c.effectiveShearModulus*sqrtRd;
+
+            k.kn = (4.0/3.0)*c.effectiveYoungsModulus*sqrtRd;
+            k.kt = St;
+            k.gamman = -twoSqrtFiveSixths*c.beta*std::sqrt(Sn*g.effectiveMass);
+            k.gammat = -twoSqrtFiveSixths*c.beta*std::sqrt(St*g.effectiveMass);
+        }
+    };
+
+
+    //- Runtime type information
+    TypeName("hertzMindlin");
+
+
+    // Constructors
+
+        //- Construct from the contact law dictionary
+        explicit hertzMindlin(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~hertzMindlin() = default;
+
+
+    // Member Functions
+
+        //- Which concrete model this is
+        virtual modelKind kind() const
+        {
+            return modelKind::hertzMindlin;
+        }
+
+        //- The inline kernel
+        kernel makeKernel() const
+        {
+            return kernel();
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace contactModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::tangentialHistory
+
+Group
+    grpMicpCohesion
+
+Description
+    The history tangential spring with a Coulomb limit, exactly as LIGGGHTS
+    'tangential history' (tangential_model_history.h, LIGGGHTS-PUBLIC 3.8):
+
+    relative tangential velocity at the contact point,
+    \f[
+        v_{t} = v_r - (v_r\cdot e_n) e_n
+              - (c_i \omega_i + c_j \omega_j)\times e_n,
+        \quad c_i = R_i - d_n/2,\ c_j = R_j - d_n/2
+    \f]
+    spring update and re-projection onto the tangent plane,
+    \f[
+        \xi \leftarrow \xi + v_t \Delta t, \quad
+        \xi \leftarrow \xi - (\xi\cdot e_n) e_n
+    \f]
+    force: if \f$ k_t |\xi| > \mu |F_n| \f$ (sliding)
+    \f[
+        F_t = -\mu |F_n| \frac{\xi}{|\xi|}, \quad \xi = -F_t/k_t
+    \f]
+    (no damping on that step), else
+    \f[
+        F_t = -k_t \xi - \gamma_t v_t
+    \f]
+    Torques: \f$ T_i = -c_i\, e_n \times F_t \f$,
+    \f$ T_j = -c_j\, e_n \times F_t \f$.
+    F_n is the total normal force, cohesion included (LIGGGHTS' default
+    'tangential_reduce off': the cohesion model adds to sidata.Fn before
+    the tangential model runs).
+
+    Beyond OpenFOAM's PairSpringSliderDashpot: the spring is re-projected
+    onto the tangent plane and kept at the Coulomb limit while sliding
+    (OpenFOAM resets it to zero), the damping is restitution-based, and
+    torque lever arms are R - d_n/2 (OpenFOAM: R).
+
+    Wall lever arm: c_i = R_i - d_n, the exact distance from the centre to
+    the wall plane (the contact point).
+
+SourceFiles
+    tangentialHistory.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef tangentialHistory_H
+#define tangentialHistory_H
+
+#include "contactGeometry.H"
+#include "contactHistory.H"
+#include "contactForce.H"
+#include "contactStiffness.H"
+#include "contactPairCoefficients.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                      Class tangentialHistory Declaration
+\*---------------------------------------------------------------------------*/
+
+struct tangentialHistory
+{
+    //- Add the tangential force and torques of one contact to f, updating
+    //  the spring in h. normalForce: the total signed normal force.
+    inline static void apply
+    (
+        const contactPairCoefficients& c,
+        const contactGeometry& g,
+        const contactStiffness& k,
+        const scalar normalForce,
+        const scalar deltaT,
+        contactHistory& h,
+        contactForce& f
+    )
+    {
+        const vector& en = g.normal;
+        const scalar cI =
+            g.wall ? g.radiusI - g.overlap : g.radiusI - 0.5*g.overlap;
+        const scalar cJ = g.wall ? 0 : g.radiusJ - 0.5*g.overlap;
+
+        const vector& vr = g.relativeVelocity;
+        const vector vt =
+            vr - (vr & en)*en - ((cI*g.omegaI + cJ*g.omegaJ) ^ en);
+
+        vector& xi = h.shearDisplacement;
+        xi += vt*deltaT;
+        xi -= (xi & en)*en;
+
+        const scalar xiMag = mag(xi);
+        vector Ft(-k.kt*xi);
+
+        const scalar FtShear = k.kt*xiMag;
+        const scalar FtFriction = c.friction*mag(normalForce);
+
+        if (FtShear > FtFriction)
+        {
+            if (xiMag > 0)
+            {
+                Ft *= FtFriction/FtShear;
+                xi = -Ft/k.kt;
+            }
+            else
+            {
+                Ft = Zero;
+            }
+            f.sliding = true;
+        }
+        else
+        {
+            Ft -= k.gammat*vt;
+        }
+
+        const vector enXFt(en ^ Ft);
+
+        f.tangentialForce = Ft;
+        f.force += Ft;
+        f.torqueI -= cI*enXFt;
+        f.torqueJ -= cJ*enXFt;
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

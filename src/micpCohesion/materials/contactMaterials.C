@@ -1,0 +1,189 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "contactMaterials.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+const Foam::scalarMinMax Foam::contactMaterials::youngsModulusRange
+(
+    VSMALL,
+    VGREAT
+);
+
+const Foam::scalarMinMax Foam::contactMaterials::poissonsRatioRange
+(
+    -1 + SMALL,
+    0.5 - SMALL
+);
+
+const Foam::scalarMinMax Foam::contactMaterials::restitutionRange
+(
+    VSMALL,
+    1
+);
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::contactMaterials::pairProperty
+(
+    const word& key,
+    const dictionary& dictI,
+    const dictionary& dictJ,
+    const dictionary* pairDictPtr,
+    const scalar deflt,
+    const scalarMinMax& range
+)
+{
+    if (pairDictPtr && pairDictPtr->found(key))
+    {
+        return pairDictPtr->getCheck<scalar>(key, range);
+    }
+
+    return
+        0.5
+       *(
+            dictI.getCheckOrDefault<scalar>(key, deflt, range)
+          + dictJ.getCheckOrDefault<scalar>(key, deflt, range)
+        );
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactMaterials::contactMaterials(const dictionary& dict)
+:
+    names_(),
+    nMaterials_(0),
+    table_()
+{
+    const dictionary& matDict = dict.subDict("materials");
+    names_ = matDict.toc();
+    nMaterials_ = names_.size();
+
+    if (nMaterials_ < 1)
+    {
+        FatalIOErrorInFunction(matDict)
+            << "No material given in " << matDict.name() << nl
+            << exit(FatalIOError);
+    }
+
+    const dictionary* pairsPtr = dict.findDict("materialPairs");
+
+    table_.setSize(nMaterials_*nMaterials_);
+
+    forAll(names_, i)
+    {
+        const dictionary& dictI = matDict.subDict(names_[i]);
+        const scalar YI = dictI.getCheck<scalar>
+        (
+            "youngsModulus", youngsModulusRange
+        );
+        const scalar nuI = dictI.getCheck<scalar>
+        (
+            "poissonsRatio", poissonsRatioRange
+        );
+        // Mandatory per material even when every pair is overridden:
+        // read them once for their validation
+        dictI.getCheck<scalar>("restitution", restitutionRange);
+        dictI.getCheck<scalar>("friction", scalarMinMax::ge(0));
+
+        forAll(names_, j)
+        {
+            const dictionary& dictJ = matDict.subDict(names_[j]);
+            const scalar YJ = dictJ.getCheck<scalar>
+            (
+                "youngsModulus", youngsModulusRange
+            );
+            const scalar nuJ = dictJ.getCheck<scalar>
+            (
+                "poissonsRatio", poissonsRatioRange
+            );
+
+            const dictionary* pairDictPtr = nullptr;
+            if (pairsPtr)
+            {
+                pairDictPtr = pairsPtr->findDict(names_[i] + "-" + names_[j]);
+                if (!pairDictPtr)
+                {
+                    pairDictPtr =
+                        pairsPtr->findDict(names_[j] + "-" + names_[i]);
+                }
+            }
+
+            contactPairCoefficients& c = table_[i*nMaterials_ + j];
+
+            // LIGGGHTS normal_model_hertz.h: Y* mixing
+            c.effectiveYoungsModulus =
+                1/((1 - sqr(nuI))/YI + (1 - sqr(nuJ))/YJ);
+
+            // LIGGGHTS tangential_model_history.h via hertz: G* mixing
+            c.effectiveShearModulus =
+                1
+               /(
+                    2*(2 - nuI)*(1 + nuI)/YI
+                  + 2*(2 - nuJ)*(1 + nuJ)/YJ
+                );
+
+            c.restitution = pairProperty
+            (
+                "restitution", dictI, dictJ, pairDictPtr, 1, restitutionRange
+            );
+            c.beta = beta(c.restitution);
+            c.friction = pairProperty
+            (
+                "friction", dictI, dictJ, pairDictPtr, 0, scalarMinMax::ge(0)
+            );
+            c.rollingFriction = pairProperty
+            (
+                "rollingFriction", dictI, dictJ, pairDictPtr, 0,
+                scalarMinMax::ge(0)
+            );
+            c.cohesionEnergyDensity = pairProperty
+            (
+                "cohesionEnergyDensity", dictI, dictJ, pairDictPtr, 0,
+                scalarMinMax::ge(0)
+            );
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::contactMaterials::beta(const scalar restitution)
+{
+    const scalar lnE = std::log(restitution);
+    return lnE/std::sqrt(sqr(lnE) + sqr(constant::mathematical::pi));
+}
+
+
+Foam::label Foam::contactMaterials::index(const word& name) const
+{
+    const label i = names_.find(name);
+
+    if (i < 0)
+    {
+        FatalErrorInFunction
+            << "Unknown material " << name << nl
+            << "Valid materials: " << names_ << nl
+            << exit(FatalError);
+    }
+
+    return i;
+}
+
+
+// ************************************************************************* //
