@@ -1,0 +1,390 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Application
+    efaErosionCurve
+
+Group
+    grpErosionUtilities
+
+Description
+    Fits the erosion law (paper Eq. 2)
+    \f[
+        \dot z = k \left(\frac{\tau - \tau_c}{1\,\mathrm{Pa}}\right)^\theta
+    \f]
+    to a table of (tau [Pa], zdot [mm/h]) points, from EFA experiments or
+    from a sweep of simulations (erosionCurveFit: Levenberg-Marquardt,
+    standard errors from the Jacobian), and reads tau_c by Briaud's method
+    (the stress at a threshold rate, default 1 mm/h). Prints OpenFOAM
+    keyword/value lines (tauC, k, theta, their errors, ...), writes the
+    points and the fitted curve to \<output\>.dat, a gnuplot script
+    \<output\>.gp and the plot \<output\>.png.
+
+    With fewer eroding points than the 3 parameters, or none, there is no
+    fit: the utility says so (fitted no;) and prints the bounds of tau_c
+    the points give.
+
+    Input: whitespace-separated columns tau [Pa] and zdot [mm/h], one
+    point per line; lines starting with # or // and empty lines are
+    skipped; zdot = 0 is a test without erosion.
+
+Usage
+    \b efaErosionCurve \<file\> [OPTIONS]
+
+    Options:
+      - \par -threshold \<mm/h\>
+        Threshold rate of Briaud's reading (default 1)
+      - \par -residual \<log|linear\>
+        Residual of the fit (default log: multiplicative scatter)
+      - \par -output \<name\>
+        Output name (default: the input file name without extension,
+        followed by "Fit")
+      - \par -paper
+        Also draw the paper's Table 2 curves (CC0, CC2, CC4)
+      - \par -noPlot
+        Do not run gnuplot (the .dat and .gp files are still written)
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "IOstreams.H"
+#include "erosionCurveFit.H"
+
+#include <cstdlib>
+#include <sstream>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A law of the paper's Table 2
+struct paperCurve
+{
+    const char* name;
+    scalar tauC;    // Pa
+    scalar k;       // mm/h
+    scalar theta;   // -
+};
+
+// Paper Table 2 (MICP, this study)
+const paperCurve paperCurves[] =
+{
+    {"CC0 (paper Table 2)", 0.10, 2355, 0.89},
+    {"CC2 (paper Table 2)", 0.16, 1209, 0.73},
+    {"CC4 (paper Table 2)", 0.26, 1146, 0.94}
+};
+
+
+//- Read the (tau, zdot) points of a table file
+void readPoints(const fileName& file, scalarList& tau, scalarList& rate)
+{
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "cannot open " << file << exit(FatalError);
+    }
+
+    DynamicList<scalar> t, r;
+    string line;
+    label lineNo = 0;
+    while (is.getLine(line))
+    {
+        ++lineNo;
+        const auto first = line.find_first_not_of(" \t\r");
+        if
+        (
+            first == std::string::npos
+         || line[first] == '#'
+         || line.compare(first, 2, "//") == 0
+        )
+        {
+            continue;
+        }
+
+        std::istringstream ls(line);
+        double a = 0, b = 0;
+        std::string rest;
+        if (!(ls >> a >> b) || (ls >> rest))
+        {
+            FatalErrorInFunction
+                << file << " line " << lineNo
+                << ": expected two numbers, tau [Pa] and zdot [mm/h], not '"
+                << line.c_str() << "'" << exit(FatalError);
+        }
+        t.append(a);
+        r.append(b);
+    }
+
+    tau.transfer(t);
+    rate.transfer(r);
+}
+
+
+//- Sample a law on [0, tauMax] as a data block
+void writeCurve
+(
+    OFstream& os,
+    const word& title,
+    const scalar tauMax,
+    const scalar tauC,
+    const scalar k,
+    const scalar theta
+)
+{
+    os  << "# " << title.c_str() << ": zdot = " << k << " ((tau - " << tauC
+        << ")/1 Pa)^" << theta << nl
+        << "# tau [Pa]\tzdot [mm/h]" << nl;
+    const label n = 400;
+    for (label i = 0; i <= n; ++i)
+    {
+        const scalar tau = tauMax*i/n;
+        os  << tau << '\t'
+            << erosionCurveFit::rate(tau, tauC, k, theta) << nl;
+    }
+    os  << nl << nl;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Fit the erosion law zdot = k ((tau - tau_c)/1 Pa)^theta (paper"
+        " Eq. 2) to a table of tau [Pa] zdot [mm/h] points"
+    );
+    argList::noParallel();
+    argList::noBanner();
+    argList::noCheckProcessorDirectories();
+    argList::addArgument("file", "table of tau [Pa] zdot [mm/h]");
+    argList::addOption
+    (
+        "threshold", "mm/h", "Threshold rate of Briaud's reading (default 1)"
+    );
+    argList::addOption
+    (
+        "residual", "log|linear", "Residual of the fit (default log)"
+    );
+    argList::addOption("output", "name", "Output name (default <file>Fit)");
+    argList::addBoolOption("paper", "Draw the paper's Table 2 curves");
+    argList::addBoolOption("noPlot", "Do not run gnuplot");
+
+    argList args(argc, argv, false, false, false);
+
+    const fileName file(args[1]);
+    const scalar threshold = args.getOrDefault<scalar>("threshold", 1.0);
+    const erosionCurveFit::residualType residual =
+        erosionCurveFit::residualTypeNames.get
+        (
+            args.getOrDefault<word>("residual", "log")
+        );
+    const fileName output
+    (
+        args.getOrDefault<fileName>("output", file.lessExt() + "Fit")
+    );
+
+    scalarList tau, rate;
+    readPoints(file, tau, rate);
+
+    const erosionCurveFit fit(tau, rate, threshold, residual);
+
+    // Keyword/value report (SI stresses, rates in mm/h)
+    Info<< "points              " << fit.size() << ";" << nl
+        << "erodingPoints       " << fit.nEroding() << ";" << nl
+        << "residualType        "
+        << erosionCurveFit::residualTypeNames[residual] << ";" << nl
+        << "fitted              " << (fit.fitted() ? "yes" : "no") << ";"
+        << nl;
+    if (!fit.message().empty())
+    {
+        Info<< "// " << fit.message().c_str() << nl;
+    }
+    if (fit.fitted())
+    {
+        Info<< "tauC                " << fit.tauC() << ";   // Pa" << nl;
+        if (fit.hasErrors())
+        {
+            Info<< "tauCError           " << fit.tauCError() << ";   // Pa"
+                << nl;
+        }
+        Info<< "k                   " << fit.k() << ";   // mm/h" << nl;
+        if (fit.hasErrors())
+        {
+            Info<< "kError              " << fit.kError() << ";   // mm/h"
+                << nl;
+        }
+        Info<< "theta               " << fit.theta() << ";" << nl;
+        if (fit.hasErrors())
+        {
+            Info<< "thetaError          " << fit.thetaError() << ";" << nl;
+        }
+        Info<< "rmsResidual         " << fit.rmsResidual() << ";   // "
+            << (residual == erosionCurveFit::residualType::log
+                ? "ln(mm/h)" : "mm/h") << nl
+            << "rmsRateResidual     " << fit.rmsRateResidual()
+            << ";   // mm/h" << nl;
+    }
+    Info<< "tauCLowerBound      " << fit.tauCLowerBound() << ";   // Pa"
+        << nl;
+    if (fit.tauCUpperBound() >= 0)
+    {
+        Info<< "tauCUpperBound      " << fit.tauCUpperBound() << ";   // Pa"
+            << nl;
+    }
+    Info<< "thresholdRate       " << threshold << ";   // mm/h" << nl;
+    if (fit.fitted())
+    {
+        Info<< "tauCBriaudFit       " << fit.thresholdStressFit()
+            << ";   // Pa, where the fitted law reaches thresholdRate" << nl;
+    }
+    {
+        erosionCurveFit::boundType kind;
+        const scalar t = fit.thresholdStressData(kind);
+        const char* what =
+            kind == erosionCurveFit::boundType::value ? "value"
+          : kind == erosionCurveFit::boundType::upperBound ? "upperBound"
+          : kind == erosionCurveFit::boundType::lowerBound ? "lowerBound"
+          : "none";
+        if (kind != erosionCurveFit::boundType::none)
+        {
+            Info<< "tauCBriaudData      " << t << ";   // Pa, from the points"
+                << " (a " << what << ")" << nl;
+        }
+        Info<< "tauCBriaudDataKind  " << what << ";" << nl;
+    }
+
+    // Table: points, fitted curve, paper curves (gnuplot data blocks)
+    scalar tauMax = 0;
+    for (const scalar t : tau)
+    {
+        tauMax = max(tauMax, t);
+    }
+    tauMax = tauMax > 0 ? 1.1*tauMax : 1.0;
+
+    const fileName datFile(output + ".dat");
+    label nBlocks = 0;
+    label fitBlock = -1;
+    label paperBlock = -1;
+    {
+        OFstream os(datFile);
+        os.precision(10);
+        os  << "# efaErosionCurve: erosion curve of " << file.c_str() << nl
+            << "# points [tau [Pa], zdot [mm/h]]" << nl
+            << "# tau [Pa]\tzdot [mm/h]" << nl;
+        forAll(tau, i)
+        {
+            os  << tau[i] << '\t' << rate[i] << nl;
+        }
+        os  << nl << nl;
+        ++nBlocks;
+
+        if (fit.fitted())
+        {
+            writeCurve
+            (
+                os, "fit", tauMax, fit.tauC(), fit.k(), fit.theta()
+            );
+            fitBlock = nBlocks++;
+        }
+        if (args.found("paper"))
+        {
+            paperBlock = nBlocks;
+            for (const paperCurve& c : paperCurves)
+            {
+                writeCurve(os, c.name, tauMax, c.tauC, c.k, c.theta);
+                ++nBlocks;
+            }
+        }
+    }
+    Info<< "table               \"" << datFile.c_str() << "\";" << nl;
+
+    // gnuplot script and plot
+    const fileName gpFile(output + ".gp");
+    const fileName pngFile(output + ".png");
+    {
+        OFstream os(gpFile);
+        os  << "# efaErosionCurve: plot of " << datFile.name().c_str() << nl
+            << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {" << nl
+            << "    set terminal pngcairo size 900,650 font ',11'" << nl
+            << "} else {" << nl
+            << "    set terminal png size 900,650" << nl
+            << "}" << nl
+            << "set output '" << pngFile.name().c_str() << "'" << nl
+            << "set xlabel 'shear stress {/Symbol t} [Pa]'" << nl
+            << "set ylabel 'erosion rate z'' [mm/h]'" << nl
+            << "set title 'Erosion curve z'' = k (({/Symbol t} - "
+            << "{/Symbol t}_c)/1 Pa)^{/Symbol q}'" << nl
+            << "set key left top Left reverse" << nl
+            << "set grid" << nl
+            << "set xrange [0:" << tauMax << "]" << nl
+            << "set yrange [0:*]" << nl
+            << "plot '" << datFile.name().c_str()
+            << "' index 0 using 1:2 with points pt 7 ps 1.5 lc rgb 'black'"
+            << " title 'points'";
+        if (fitBlock >= 0)
+        {
+            std::ostringstream label;
+            label.setf(std::ios::fixed);
+            label.precision(3);
+            label << "fit: {/Symbol t}_c = " << fit.tauC() << " Pa, k = ";
+            label.precision(0);
+            label << fit.k() << " mm/h, {/Symbol q} = ";
+            label.precision(2);
+            label << fit.theta();
+            os  << ", \\" << nl << "    '' index " << fitBlock
+                << " using 1:2 with lines lw 2.5 lc rgb 'red' title '"
+                << label.str().c_str() << "'";
+        }
+        if (paperBlock >= 0)
+        {
+            const char* colours[] = {"#1f77b4", "#2ca02c", "#9467bd"};
+            for (label i = 0; i < 3; ++i)
+            {
+                os  << ", \\" << nl << "    '' index " << paperBlock + i
+                    << " using 1:2 with lines lw 1.5 dt 2 lc rgb '"
+                    << colours[i] << "' title '" << paperCurves[i].name
+                    << "'";
+            }
+        }
+        os  << nl;
+    }
+    Info<< "gnuplotScript       \"" << gpFile.c_str() << "\";" << nl;
+
+    if (!args.found("noPlot"))
+    {
+        const std::string cmd =
+            "cd '" + gpFile.path() + "' && gnuplot '" + gpFile.name() + "'";
+        if (std::system(cmd.c_str()) == 0)
+        {
+            Info<< "plot                \"" << pngFile.c_str() << "\";"
+                << nl;
+        }
+        else
+        {
+            WarningInFunction
+                << "gnuplot failed (" << cmd.c_str() << "): no plot" << nl;
+        }
+    }
+
+    Info<< endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
