@@ -1,0 +1,518 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::demCloud
+
+Group
+    grpDemCloud
+
+Description
+    A lightweight DEM cloud of spheres: contiguous structure-of-arrays
+    storage, linked-cell contact search with a Verlet skin, velocity Verlet
+    integration at a fixed DEM step, analytic and triangulated walls, the
+    contact laws of micpCohesion, erosion bookkeeping, and OpenFOAM
+    Lagrangian I/O (lagrangian/demCloud).
+
+    Contact search: a uniform grid of cells of size d_max + skin over the
+    particles' bounding box; the pair list holds every pair closer than
+    R_i + R_j + skin and is rebuilt when a particle has moved more than
+    skin/2 since the last build. The pair list is ordered by (id_i, id_j)
+    (ids increase along the storage), so the contact history (tangential
+    spring, rolling spring, bond state) is carried over a rebuild by a
+    linear merge, and the order of the force summation does not depend on
+    when the list was built (a restart reproduces an uninterrupted run
+    bitwise).
+
+    Integration (velocity Verlet, as LIGGGHTS 'fix nve/sphere'):
+    \f[
+        v^{n+1/2} = v^n + \frac{\Delta t}{2 m}(F^n + F_f + D^{n+1/2}),\quad
+        x^{n+1} = x^n + \Delta t\, v^{n+1/2}
+    \f]
+    forces at x^{n+1} with v^{n+1/2}, then the second half kick; the same
+    for the angular velocity with I = m d^2/10. The drag
+    D = K (U_f - v) is implicit in each half kick (v is the velocity at the
+    end of the half kick), so any K is stable and the impulse the fluid
+    gives is known exactly.
+
+    Time step: the Rayleigh time of each particle material,
+    \f[
+        T_R = \frac{\pi R_{min} \sqrt{\rho/G}}{0.1631\nu + 0.8766}
+    \f]
+    warning above 0.2 T_R, FatalIOError above T_R unless forceTimeStep.
+    The Hertz contact time at 'characteristicVelocity' (Johnson 1985,
+    t_c = 2.8683 (m*^2/(R* E*^2 v))^{1/5}) is reported too.
+
+    Coupling interface (for efaDemFoam; all per-particle arrays are in
+    storage order, i = 0 .. size()-1, and change order only when grains are
+    removed, which only evolve() does):
+    - read: size(), position(), velocity(), omega(), diameter(),
+      density(), mass(), frozen(), origId(), time()
+    - set once per CFD step: fluidVelocity() [m/s], fluidDragCoeff()
+      K_i [kg/s] (drag K_i (U_f - v_i) with the current v_i at every
+      substep, semi-implicit), fluidForce() [N] (pressure gradient,
+      viscous, buoyancy; constant over the CFD step). Sized by size();
+      they are reset to zero after removal of grains.
+    - evolve(nSubSteps): first removes the grains that have left the DEM
+      domain (removal criteria; the coupling arrays are compacted with the
+      storage, so size() may drop), then does nSubSteps DEM steps.
+      fluidImpulse()[i] is then the impulse [N s] the fluid gave grain i
+      during those steps (the sum of (K_i (U_f - v_i) + F_f,i) dt/2 over
+      the half kicks), indexed like the storage after evolve, so the fluid
+      receives exactly minus it. Reset at the next evolve. Set the fluid
+      arrays after evolve (or after a size() change) for the next call.
+    - freeze(true): the grains do not move, evolve only advances the clock
+      (the paper's first 1 s); freeze(false) releases them.
+    - counters: nContacts(), nWallContacts(), nRemoved(), removedMass().
+
+Usage
+    constant/demCloudProperties:
+    \verbatim
+    timeStep            1e-6;       // DEM step [s]
+    forceTimeStep       false;
+    gravity             (0 0 -9.81);
+    skin                1e-4;       // Verlet skin [m]
+    particleMaterial    sand;
+    characteristicVelocity 0.5;     // for the Hertz time report [m/s]
+    overlapTolerance    0.01;       // initial overlap / d allowed
+    contactModel        hertzMindlin;
+    cohesionModel       sjkr;
+    rollingResistanceModel none;
+    materials { sand {...} wall {...} }
+    walls { ... }                   // see demWalls
+    removal
+    {
+        bounds      (1.2 0 -0.02) (1.4 0.05 0.05);
+        origin      (1.3 0.025 0);  // optional downstream criterion
+        direction   (1 0 0);
+        distance    0.02;
+    }
+    initialParticles "constant/specimen.dat";   // if no cloud at start time
+    \endverbatim
+
+    \table
+        Property         | Description                          | Required | Default
+        timeStep         | DEM step [s]                         | yes |
+        forceTimeStep    | accept a step above the Rayleigh step | no  | false
+        gravity          | [m/s^2]                              | no  | (0 0 -9.81)
+        skin             | Verlet skin [m]                      | no  | 0.1 d_min
+        particleMaterial | material of the grains               | no  | sand
+        overlapTolerance | allowed initial overlap/d            | no  | 0.01
+        removal          | removal criteria                     | no  | none
+        initialParticles | x y z d [rho] table                  | no  |
+        density          | grain density if not in the table    | no  | 2650
+    \endtable
+
+SourceFiles
+    demCloud.C
+    demCloudForces.C
+    demCloudIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloud_H
+#define demCloud_H
+
+#include "IOdictionary.H"
+#include "DynamicList.H"
+#include "vectorField.H"
+#include "boundBox.H"
+#include "OFstream.H"
+#include "contactLaw.H"
+#include "contactHistory.H"
+#include "demWalls.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class Time;
+class polyMesh;
+
+/*---------------------------------------------------------------------------*\
+                          Class demCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+class demCloud
+{
+public:
+
+    // Public Data Types
+
+        //- A particle pair of the neighbour list with its history
+        struct pairEntry
+        {
+            label i;
+            label j;
+            contactHistory history;
+        };
+
+        //- A particle-wall element pair with its history
+        struct wallEntry
+        {
+            label i;
+            label w;
+            contactHistory history;
+        };
+
+
+private:
+
+    // Private Data
+
+        //- The time
+        const Time& time_;
+
+        //- The CFD mesh (may be null: DEM-only without mesh)
+        const polyMesh* meshPtr_;
+
+        //- Cloud name
+        const word name_;
+
+        //- The settings, constant/demCloudProperties
+        IOdictionary dict_;
+
+        //- The contact law: materials, pair table, selected models
+        contactLaw law_;
+
+        //- DEM step [s]
+        scalar deltaT_;
+
+        //- Gravity [m/s^2]
+        vector g_;
+
+        //- Verlet skin [m]
+        scalar skin_;
+
+        //- Impact speed of the Hertz time report [m/s]
+        scalar characteristicVelocity_;
+
+        //- Has the time step been checked against the Rayleigh step?
+        mutable bool timeStepChecked_;
+
+        //- Material index of new grains
+        label particleMaterial_;
+
+        //- Walls
+        demWalls walls_;
+
+        //- DEM clock [s] and step counter
+        scalar demTime_;
+        label stepIndex_;
+
+        //- All grains frozen (coupling spin-up)
+        bool frozenAll_;
+
+
+        // Particle storage (structure of arrays)
+
+            DynamicList<label> id_;
+            DynamicList<label> origId_;
+            DynamicList<label> material_;
+            DynamicList<scalar> d_;
+            DynamicList<scalar> rho_;
+            DynamicList<scalar> mass_;
+            DynamicList<scalar> invMass_;
+            DynamicList<scalar> invInertia_;
+            DynamicList<vector> x_;
+            DynamicList<vector> v_;
+            DynamicList<vector> omega_;
+            DynamicList<vector> f_;
+            DynamicList<vector> torque_;
+            DynamicList<bool> frozen_;
+
+            //- Next unused id
+            label nextId_;
+
+
+        // Coupling arrays
+
+            vectorField fluidVelocity_;
+            scalarField fluidDragCoeff_;
+            vectorField fluidForce_;
+            vectorField fluidImpulse_;
+
+
+        // Contact search
+
+            DynamicList<pairEntry> pairs_;
+            DynamicList<wallEntry> wallPairs_;
+            vectorField x0_;
+            bool listValid_;
+            bool forcesValid_;
+            scalarList wallTravel0_;
+            label nRebuilds_;
+            labelList cellHead_;
+            labelList cellNext_;
+
+
+        // Removal
+
+            bool removalBounds_;
+            boundBox removalBox_;
+            bool removalDownstream_;
+            vector removalOrigin_;
+            vector removalDirection_;
+            scalar removalDistance_;
+            label initialCount_;
+            label nRemoved_;
+            scalar removedMass_;
+            autoPtr<OFstream> removalFilePtr_;
+
+
+        // Diagnostics
+
+            label nContacts_;
+            label nWallContacts_;
+
+
+    // Private Member Functions
+
+        //- Derived per-particle quantities of particle i
+        void setDerived(const label i);
+
+        //- Append a particle (storage only)
+        void append
+        (
+            const label id,
+            const label origId,
+            const vector& x,
+            const scalar d,
+            const scalar rho
+        );
+
+        //- Resize the coupling arrays to size(), zeroed
+        void resizeCoupling();
+
+        //- Rebuild the neighbour lists, carrying the history over
+        void buildLists();
+
+        //- Has any particle moved more than skin/2 since the last build?
+        bool needRebuild() const;
+
+        //- Contact and gravity forces (and torques) at the current state
+        void computeForces(const scalar historyDeltaT);
+
+        //- The force loops with one composed kernel
+        template<class Kernel>
+        void forceLoops(const Kernel& kernel, const scalar historyDeltaT);
+
+        //- Remove grains by the removal criteria; log
+        void removeParticles();
+
+        //- Compact the storage keeping the particles flagged true
+        void compact(const UList<bool>& keep);
+
+        //- Read the cloud from the time folder; false if absent
+        bool readCloud(const word& instance);
+
+        //- Read particles from the initialParticles table
+        void readInitialParticles(const fileName& file);
+
+        //- Check initial overlaps
+        void checkOverlaps() const;
+
+
+public:
+
+    //- Runtime type information
+    ClassName("demCloud");
+
+
+    // Constructors
+
+        //- Construct from the time, an optional mesh, reading
+        //  constant/<name>Properties, and the cloud at the current time (if
+        //  written) or the initialParticles table
+        demCloud
+        (
+            const Time& runTime,
+            const polyMesh* meshPtr,
+            const word& cloudName = "demCloud"
+        );
+
+        //- Construct from a given dictionary (tests, preparation)
+        demCloud
+        (
+            const Time& runTime,
+            const polyMesh* meshPtr,
+            const dictionary& dict,
+            const word& cloudName = "demCloud"
+        );
+
+        //- No copy construct
+        demCloud(const demCloud&) = delete;
+
+        //- No copy assignment
+        void operator=(const demCloud&) = delete;
+
+
+    // Member Functions
+
+        // Access
+
+            //- Number of grains
+            label size() const
+            {
+                return x_.size();
+            }
+
+            const UList<vector>& position() const { return x_; }
+            const UList<vector>& velocity() const { return v_; }
+            const UList<vector>& omega() const { return omega_; }
+            const UList<scalar>& diameter() const { return d_; }
+            const UList<scalar>& density() const { return rho_; }
+            const UList<scalar>& mass() const { return mass_; }
+            const UList<bool>& frozen() const { return frozen_; }
+            const UList<label>& origId() const { return origId_; }
+            const UList<label>& id() const { return id_; }
+
+            //- Contact force + gravity of the last step [N]
+            const UList<vector>& force() const { return f_; }
+
+            //- DEM step [s]
+            scalar deltaT() const { return deltaT_; }
+
+            //- DEM clock [s]
+            scalar time() const { return demTime_; }
+
+            //- DEM steps done
+            label stepIndex() const { return stepIndex_; }
+
+            //- The settings
+            const dictionary& dict() const { return dict_; }
+
+            //- The walls
+            demWalls& walls() { return walls_; }
+            const demWalls& walls() const { return walls_; }
+
+            //- The materials
+            const contactMaterials& materials() const
+            {
+                return law_.materials();
+            }
+
+            //- The contact law
+            const contactLaw& law() const { return law_; }
+
+            //- Gravity
+            const vector& gravity() const { return g_; }
+
+            //- Skin
+            scalar skin() const { return skin_; }
+
+            //- The pair list (tests, diagnostics)
+            const UList<pairEntry>& pairs() const { return pairs_; }
+
+
+        // Coupling
+
+            vectorField& fluidVelocity() { return fluidVelocity_; }
+            scalarField& fluidDragCoeff() { return fluidDragCoeff_; }
+            vectorField& fluidForce() { return fluidForce_; }
+            const vectorField& fluidImpulse() const { return fluidImpulse_; }
+
+            //- Freeze (true) or release all grains
+            void freeze(const bool f) { frozenAll_ = f; }
+
+            //- Are the grains frozen?
+            bool frozenAll() const { return frozenAll_; }
+
+            //- Advance by nSubSteps DEM steps
+            void evolve(const label nSubSteps);
+
+            //- Number of particle-particle contacts (last step)
+            label nContacts() const { return nContacts_; }
+
+            //- Number of particle-wall contacts (last step)
+            label nWallContacts() const { return nWallContacts_; }
+
+            //- Grains removed since the start (of this run or restart)
+            label nRemoved() const { return nRemoved_; }
+
+            //- Mass of the removed grains [kg]
+            scalar removedMass() const { return removedMass_; }
+
+            //- Grains in the cloud at the start plus those added since
+            label initialCount() const { return initialCount_; }
+
+            //- Neighbour list rebuilds so far
+            label nRebuilds() const { return nRebuilds_; }
+
+
+        // Edit
+
+            //- Add a grain at rest; returns its index
+            label addParticle
+            (
+                const vector& x,
+                const scalar d,
+                const scalar rho
+            );
+
+            //- Set the velocity of grain i
+            void setVelocity(const label i, const vector& U) { v_[i] = U; }
+
+            //- Set the angular velocity of grain i
+            void setOmega(const label i, const vector& w) { omega_[i] = w; }
+
+            //- Freeze or release grain i
+            void setFrozen(const label i, const bool f);
+
+            //- Remove the grains flagged true (preparation); no logging
+            void removeFlagged(const UList<bool>& flag);
+
+            //- Apply the cementedBond model to the pairs touching now
+            //  (no-op for other cohesion models); returns the bonds made
+            label cement();
+
+            //- Check the time step against the Rayleigh/Hertz times of the
+            //  grains now in the cloud (FatalIOError, see Description)
+            void checkTimeStep() const;
+
+            //- Check initial overlaps now (FatalIOError on excess)
+            void checkInitialOverlaps() const { checkOverlaps(); }
+
+            //- Set the DEM clock (e.g. to the CFD start time)
+            void setTime(const scalar t) { demTime_ = t; }
+
+            //- Set gravity
+            void setGravity(const vector& g) { g_ = g; }
+
+
+        // Diagnostics
+
+            //- Mean coordination number of the non-frozen grains counting
+            //  grain contacts only (and the total including walls)
+            scalar coordinationNumber(const bool withWalls = false) const;
+
+            //- Total kinetic energy [J]
+            scalar kineticEnergy() const;
+
+
+        // I/O
+
+            //- Write the cloud into time folder 'instance' (default: the
+            //  current time of time_)
+            void write(const word& instance = word::null) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

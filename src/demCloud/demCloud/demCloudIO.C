@@ -1,0 +1,476 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Description
+    Cloud I/O. <time>/lagrangian/<name>/ holds, for every grain:
+    - positions: the v1706 'positions' format ('(x y z) celli'), which
+      foamToVTK and ParaView read (Cloud<passiveParticle> in positions
+      mode: there is no 'coordinates' file and no cloud properties file).
+      celli is the cell that contains the grain or, for a grain outside
+      the CFD mesh (the specimen tube below the channel bottom), the
+      nearest cell: foamToVTK then shows that grain on the mesh boundary
+      (its exact position is in demPosition; ParaView's own reader uses
+      the positions' coordinates as written). Without a mesh celli = -1.
+    - d, rho, U, omega, origId: for post-processing.
+    - demPosition, demId, demMaterial, demFrozen, demForce, demTorque: the
+      exact state for the restart.
+    <time>/uniform/<name>/ holds the contact history (pair ids, springs,
+    bonds) and demCloudState (clock, counters, pistons). Everything is
+    written with 17 significant digits, so a restart continues bitwise as
+    the uninterrupted run.
+
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "Time.H"
+#include "polyMesh.H"
+#include "IOField.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Write a field into the given instance (regIOobject::writeObject would
+//  move a field of another instance to the current time)
+template<class Type>
+void writeField
+(
+    const Foam::Time& runTime,
+    const Foam::word& instance,
+    const Foam::fileName& local,
+    const Foam::word& name,
+    const Foam::UList<Type>& values
+)
+{
+    const Foam::IOobject io
+    (
+        name,
+        instance,
+        local,
+        runTime,
+        Foam::IOobject::NO_READ,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+    Foam::OFstream os(io.objectPath());
+    os.precision(17);
+    io.writeHeader(os, Foam::IOField<Type>::typeName);
+    os  << values;
+    Foam::IOobject::writeEndDivider(os);
+}
+
+
+template<class Type>
+bool readField
+(
+    const Foam::Time& runTime,
+    const Foam::word& instance,
+    const Foam::fileName& local,
+    const Foam::word& name,
+    Foam::List<Type>& values
+)
+{
+    Foam::IOobject io
+    (
+        name,
+        instance,
+        local,
+        runTime,
+        Foam::IOobject::MUST_READ,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+    if (!io.typeHeaderOk<Foam::IOField<Type>>(true))
+    {
+        return false;
+    }
+    Foam::IOField<Type> fld(io);
+    values.transfer(fld);
+    return true;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::demCloud::readCloud(const word& instance)
+{
+    const fileName local("lagrangian"/name_);
+    const fileName uniformLocal("uniform"/name_);
+
+    List<label> ids;
+    if (!readField(time_, instance, local, "demId", ids))
+    {
+        return false;
+    }
+    List<label> origIds, mats, frozenFlags;
+    List<scalar> ds, rhos;
+    List<vector> xs, vs, ws, fs, ts;
+    const bool ok =
+        readField(time_, instance, local, "origId", origIds)
+     && readField(time_, instance, local, "demMaterial", mats)
+     && readField(time_, instance, local, "demFrozen", frozenFlags)
+     && readField(time_, instance, local, "d", ds)
+     && readField(time_, instance, local, "rho", rhos)
+     && readField(time_, instance, local, "demPosition", xs)
+     && readField(time_, instance, local, "U", vs)
+     && readField(time_, instance, local, "omega", ws)
+     && readField(time_, instance, local, "demForce", fs)
+     && readField(time_, instance, local, "demTorque", ts);
+    if (!ok)
+    {
+        FatalErrorInFunction
+            << "Incomplete cloud " << name_ << " in time " << instance
+            << ": demId present but some of origId demMaterial demFrozen d "
+            << "rho demPosition U omega demForce demTorque missing"
+            << exit(FatalError);
+    }
+
+    forAll(ids, i)
+    {
+        append(ids[i], origIds[i], xs[i], ds[i], rhos[i]);
+        material_[i] = mats[i];
+        frozen_[i] = frozenFlags[i];
+        v_[i] = vs[i];
+        omega_[i] = ws[i];
+        f_[i] = fs[i];
+        torque_[i] = ts[i];
+    }
+
+    IOdictionary state
+    (
+        IOobject
+        (
+            "demCloudState",
+            instance,
+            uniformLocal,
+            time_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    demTime_ = state.get<scalar>("time");
+    stepIndex_ = state.get<label>("stepIndex");
+    nextId_ = state.get<label>("nextId");
+    nRemoved_ = state.get<label>("nRemoved");
+    removedMass_ = state.get<scalar>("removedMass");
+    initialCount_ = state.get<label>("initialCount");
+    frozenAll_ = state.get<bool>("frozenAll");
+    if (state.found("walls"))
+    {
+        const dictionary& wd = state.subDict("walls");
+        for (const word& wname : wd.toc())
+        {
+            const label walli = walls_.findWall(wname);
+            if (walli < 0)
+            {
+                continue;
+            }
+            const dictionary& w = wd.subDict(wname);
+            walls_.setState
+            (
+                walli,
+                w.get<vector>("point"),
+                w.get<scalar>("speed"),
+                w.get<scalar>("remaining"),
+                w.get<scalar>("travelled")
+            );
+        }
+    }
+
+    // Contact history, keyed by ids: rebuild the lists and fill it in
+    List<label> pairIds, wallIds, bonds, wallBonds;
+    List<vector> shear, rolling, wallShear, wallRolling;
+    List<scalar> chi, wallChi;
+    readField(time_, instance, uniformLocal, "contactPairs", pairIds);
+    readField(time_, instance, uniformLocal, "contactShear", shear);
+    readField(time_, instance, uniformLocal, "contactRolling", rolling);
+    readField(time_, instance, uniformLocal, "contactBondChi", chi);
+    readField(time_, instance, uniformLocal, "contactBond", bonds);
+    readField(time_, instance, uniformLocal, "wallContacts", wallIds);
+    readField(time_, instance, uniformLocal, "wallShear", wallShear);
+    readField(time_, instance, uniformLocal, "wallRolling", wallRolling);
+    readField(time_, instance, uniformLocal, "wallBondChi", wallChi);
+    readField(time_, instance, uniformLocal, "wallBond", wallBonds);
+
+    if (skin_ < 0)
+    {
+        scalar dMin = VGREAT;
+        forAll(d_, i)
+        {
+            dMin = min(dMin, d_[i]);
+        }
+        skin_ = (size() ? 0.1*dMin : 1e-4);
+    }
+    buildLists();
+
+    // ids increase along the storage: binary search of an id
+    auto indexOf = [&](const label id) -> label
+    {
+        const auto it = std::lower_bound(id_.begin(), id_.end(), id);
+        return (it != id_.end() && *it == id) ? label(it - id_.begin()) : -1;
+    };
+
+    {
+        label k = 0;
+        const label nStored = shear.size();
+        for (label s = 0; s < nStored; ++s)
+        {
+            const label i = indexOf(pairIds[2*s]);
+            const label j = indexOf(pairIds[2*s + 1]);
+            while
+            (
+                k < pairs_.size()
+             && (pairs_[k].i < i || (pairs_[k].i == i && pairs_[k].j < j))
+            )
+            {
+                ++k;
+            }
+            if (k < pairs_.size() && pairs_[k].i == i && pairs_[k].j == j)
+            {
+                contactHistory& h = pairs_[k].history;
+                h.shearDisplacement = shear[s];
+                h.rollingTorque = rolling[s];
+                h.bondCohesionEnergyDensity = chi[s];
+                h.bond = contactHistory::bondState(bonds[s]);
+            }
+        }
+    }
+    {
+        label k = 0;
+        const label nStored = wallShear.size();
+        for (label s = 0; s < nStored; ++s)
+        {
+            const label i = indexOf(wallIds[2*s]);
+            const label w = wallIds[2*s + 1];
+            while
+            (
+                k < wallPairs_.size()
+             && (
+                    wallPairs_[k].i < i
+                 || (wallPairs_[k].i == i && wallPairs_[k].w < w)
+                )
+            )
+            {
+                ++k;
+            }
+            if
+            (
+                k < wallPairs_.size()
+             && wallPairs_[k].i == i && wallPairs_[k].w == w
+            )
+            {
+                contactHistory& h = wallPairs_[k].history;
+                h.shearDisplacement = wallShear[s];
+                h.rollingTorque = wallRolling[s];
+                h.bondCohesionEnergyDensity = wallChi[s];
+                h.bond = contactHistory::bondState(wallBonds[s]);
+            }
+        }
+    }
+
+    forcesValid_ = true;
+    timeStepChecked_ = false;
+
+    Info<< "demCloud " << name_ << ": read " << size() << " grains from "
+        << instance << ", t = " << demTime_ << " s, " << shear.size()
+        << " contact histories" << endl;
+
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demCloud::write(const word& inst) const
+{
+    const word instance(inst.empty() ? time_.timeName() : inst);
+    const fileName local("lagrangian"/name_);
+    const fileName uniformLocal("uniform"/name_);
+    const label n = size();
+
+    const unsigned oldPrecision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
+
+    mkDir(time_.path()/instance/local);
+    mkDir(time_.path()/instance/uniformLocal);
+
+    // positions, v1706 format
+    {
+        IOobject io
+        (
+            "positions",
+            instance,
+            local,
+            time_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        OFstream os(io.objectPath());
+        os.precision(17);
+        // The header names the class foamToVTK's reader expects
+        io.writeHeader(os, "Cloud<passiveParticle>");
+        os  << nl << n << nl << token::BEGIN_LIST << nl;
+        forAll(x_, i)
+        {
+            label celli = -1;
+            if (meshPtr_)
+            {
+                celli = meshPtr_->findCell(x_[i]);
+                if (celli < 0)
+                {
+                    celli = meshPtr_->findNearestCell(x_[i]);
+                }
+            }
+            os  << x_[i] << token::SPACE << celli << nl;
+        }
+        os  << token::END_LIST << nl;
+        IOobject::writeEndDivider(os);
+    }
+
+    List<label> frozenFlags(n);
+    forAll(frozenFlags, i)
+    {
+        frozenFlags[i] = frozen_[i];
+    }
+
+    writeField<scalar>(time_, instance, local, "d", d_);
+    writeField<scalar>(time_, instance, local, "rho", rho_);
+    writeField<vector>(time_, instance, local, "U", v_);
+    writeField<vector>(time_, instance, local, "omega", omega_);
+    writeField<label>(time_, instance, local, "origId", origId_);
+    writeField<vector>(time_, instance, local, "demPosition", x_);
+    writeField<label>(time_, instance, local, "demId", id_);
+    writeField<label>(time_, instance, local, "demMaterial", material_);
+    writeField<label>(time_, instance, local, "demFrozen", frozenFlags);
+    writeField<vector>(time_, instance, local, "demForce", f_);
+    writeField<vector>(time_, instance, local, "demTorque", torque_);
+
+    // Contact history with a non-default state
+    {
+        DynamicList<label> ids;
+        DynamicList<vector> shear, rolling;
+        DynamicList<scalar> chi;
+        DynamicList<label> bonds;
+        for (const pairEntry& p : pairs_)
+        {
+            const contactHistory& h = p.history;
+            if
+            (
+                h.shearDisplacement == vector::zero
+             && h.rollingTorque == vector::zero
+             && h.bond == contactHistory::bondState::none
+            )
+            {
+                continue;
+            }
+            ids.append(id_[p.i]);
+            ids.append(id_[p.j]);
+            shear.append(h.shearDisplacement);
+            rolling.append(h.rollingTorque);
+            chi.append(h.bondCohesionEnergyDensity);
+            bonds.append(label(h.bond));
+        }
+        writeField<label>(time_, instance, uniformLocal, "contactPairs", ids);
+        writeField<vector>(time_, instance, uniformLocal, "contactShear", shear);
+        writeField<vector>
+        (
+            time_, instance, uniformLocal, "contactRolling", rolling
+        );
+        writeField<scalar>(time_, instance, uniformLocal, "contactBondChi", chi);
+        writeField<label>(time_, instance, uniformLocal, "contactBond", bonds);
+    }
+    {
+        DynamicList<label> ids;
+        DynamicList<vector> shear, rolling;
+        DynamicList<scalar> chi;
+        DynamicList<label> bonds;
+        for (const wallEntry& p : wallPairs_)
+        {
+            const contactHistory& h = p.history;
+            if
+            (
+                h.shearDisplacement == vector::zero
+             && h.rollingTorque == vector::zero
+             && h.bond == contactHistory::bondState::none
+            )
+            {
+                continue;
+            }
+            ids.append(id_[p.i]);
+            ids.append(p.w);
+            shear.append(h.shearDisplacement);
+            rolling.append(h.rollingTorque);
+            chi.append(h.bondCohesionEnergyDensity);
+            bonds.append(label(h.bond));
+        }
+        writeField<label>(time_, instance, uniformLocal, "wallContacts", ids);
+        writeField<vector>(time_, instance, uniformLocal, "wallShear", shear);
+        writeField<vector>(time_, instance, uniformLocal, "wallRolling", rolling);
+        writeField<scalar>(time_, instance, uniformLocal, "wallBondChi", chi);
+        writeField<label>(time_, instance, uniformLocal, "wallBond", bonds);
+    }
+
+    // Clock, counters and walls
+    {
+        IOdictionary state
+        (
+            IOobject
+            (
+                "demCloudState",
+                instance,
+                uniformLocal,
+                time_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        state.add("time", demTime_);
+        state.add("stepIndex", stepIndex_);
+        state.add("nextId", nextId_);
+        state.add("nRemoved", nRemoved_);
+        state.add("removedMass", removedMass_);
+        state.add("initialCount", initialCount_);
+        state.add("frozenAll", frozenAll_);
+        state.add("size", n);
+        dictionary wd;
+        forAll(walls_.names(), walli)
+        {
+            if (walls_.isPatch(walli))
+            {
+                continue;
+            }
+            dictionary w;
+            w.add("point", walls_.point(walli));
+            w.add("speed", walls_.speed(walli));
+            w.add("remaining", walls_.remaining(walli));
+            w.add("travelled", walls_.travelled(walli));
+            wd.add(walls_.names()[walli], w);
+        }
+        state.add("walls", wd);
+        OFstream os(state.objectPath());
+        os.precision(17);
+        state.writeHeader(os);
+        state.dictionary::write(os, false);
+        IOobject::writeEndDivider(os);
+    }
+
+    IOstream::defaultPrecision(oldPrecision);
+}
+
+
+// ************************************************************************* //
