@@ -132,3 +132,38 @@ volScalarField particleDragCoeff
 );
 
 #include "createFvOptions.H"
+
+// The DEM cloud and its coupling, if the case has constant/demCloudProperties
+// (without one, efaDemFoam solves the fluid alone)
+autoPtr<demCloud> cloudPtr;
+autoPtr<demFluidCoupling> couplingPtr;
+if
+(
+    IOobject
+    (
+        "demCloudProperties",
+        runTime.constant(),
+        mesh
+    ).typeHeaderOk<IOdictionary>(true)
+)
+{
+    Info<< "Constructing DEM cloud demCloud\n" << endl;
+    cloudPtr.reset(new demCloud(runTime, &mesh));
+    couplingPtr.reset
+    (
+        new demFluidCoupling
+        (
+            mesh,
+            cloudPtr(),
+            U,
+            p,
+            turbulence(),
+            rho,
+            alpha,
+            particleForce,
+            particleDragCoeff
+        )
+    );
+    alphaf = fvc::interpolate(alpha);
+    phi = alphaf*phic;
+}

@@ -61,6 +61,9 @@ Description
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "demCloud.H"
+#include "demFluidCoupling.H"
+#include "clockValue.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -102,9 +105,16 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // The particle phase enters through alpha, particleForce and
-        // particleDragCoeff; keep the face values in step with alpha.
+        // The grains over this step, then alpha and the momentum exchange
+        // for the fluid (demFluidCoupling)
+        if (couplingPtr.valid())
+        {
+            couplingPtr->evolve();
+        }
         alphaf = fvc::interpolate(alpha);
+        phi = alphaf*phic;
+
+        clockValue fluidTimer(true);
 
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -124,9 +134,23 @@ int main(int argc, char *argv[])
             }
         }
 
+        const scalar fluidTime = double(fluidTimer.elapsed());
+
+        if (couplingPtr.valid())
+        {
+            // Fluid forces on the grains for the next step
+            couplingPtr->updateGrainForces();
+            couplingPtr->report(Info, fluidTime);
+        }
+
         runTime.write();
+        if (cloudPtr.valid() && runTime.writeTime())
+        {
+            cloudPtr->write();
+        }
 
         runTime.printExecutionTime(Info);
+        #include "estimatedTimeToEnd.H"
     }
 
     Info<< "End\n" << endl;

@@ -1,0 +1,520 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "demFluidCoupling.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+#include "interpolation.H"
+#include "Map.H"
+#include "mathematicalConstants.H"
+#include "MinMax.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(demFluidCoupling, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demFluidCoupling::locateGrains()
+{
+    const label n = cloud_.size();
+    const UList<vector>& x = cloud_.position();
+    const UList<scalar>& d = cloud_.diameter();
+    const boundBox& bb = mesh_.bounds();
+
+    if (centreCell_.size() != n)
+    {
+        centreCell_.setSize(n);
+        centreCell_ = -1;
+    }
+
+    owner_.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        centreCell_[i] =
+            bb.contains(x[i])
+          ? voidFraction_->findCellNear(x[i], centreCell_[i])
+          : -1;
+        owner_[i] =
+            centreCell_[i] >= 0 ? Pstream::myProcNo() : Pstream::nProcs();
+    }
+
+    // The lowest processor holding the centre owns the grain
+    Pstream::listCombineGather(owner_, minEqOp<label>());
+    Pstream::listCombineScatter(owner_);
+
+    // The cells of this processor that hold part of each grain (CSR)
+    shareStart_.setSize(n + 1);
+    shareCells_.clear();
+    shareFractions_.clear();
+    DynamicList<label> cells;
+    DynamicList<scalar> fractions;
+    for (label i = 0; i < n; ++i)
+    {
+        shareStart_[i] = shareCells_.size();
+        voidFraction_->cellShares(x[i], d[i], centreCell_[i], cells, fractions);
+        shareCells_.append(cells);
+        shareFractions_.append(fractions);
+    }
+    shareStart_[n] = shareCells_.size();
+
+    // The share of each grain inside the whole mesh, to normalise the
+    // momentum shares (the momentum of a grain partly outside the mesh
+    // goes wholly to the cells that hold its other parts)
+    shareInMesh_.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = 0;
+        for (label k = shareStart_[i]; k < shareStart_[i + 1]; ++k)
+        {
+            sum += shareFractions_[k];
+        }
+        shareInMesh_[i] = sum;
+    }
+    Pstream::listCombineGather(shareInMesh_, plusEqOp<scalar>());
+    Pstream::listCombineScatter(shareInMesh_);
+}
+
+
+void Foam::demFluidCoupling::exchangeMomentum(const bool frozen)
+{
+    const label n = cloud_.size();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    const UList<label>& origId = cloud_.origId();
+
+    // The cloud may have removed grains at the start of its evolve: carry
+    // the per-grain data of the last force update over by origId
+    if (forceOrigId_.size() != n)
+    {
+        Map<label> oldIndex(2*forceOrigId_.size() + 1);
+        forAll(forceOrigId_, k)
+        {
+            oldIndex.insert(forceOrigId_[k], k);
+        }
+        vectorField notExchanged(n, Zero);
+        scalarField K(n, Zero);
+        for (label i = 0; i < n; ++i)
+        {
+            const auto iter = oldIndex.cfind(origId[i]);
+            if (iter.found())
+            {
+                notExchanged[i] = notExchangedForce_[iter()];
+                K[i] = dragCoeff_[iter()];
+            }
+        }
+        notExchangedForce_.transfer(notExchanged);
+        dragCoeff_.transfer(K);
+        forceOrigId_ = origId;
+    }
+
+    // The impulse of the exchanged forces on each grain over the step
+    vectorField exchanged(n);
+    if (frozen)
+    {
+        // The DEM did not run: the grains stood still
+        const UList<vector>& v = cloud_.velocity();
+        for (label i = 0; i < n; ++i)
+        {
+            exchanged[i] =
+                deltaT
+               *(
+                    dragCoeff_[i]*(cloud_.fluidVelocity()[i] - v[i])
+                  + cloud_.fluidForce()[i] - notExchangedForce_[i]
+                );
+        }
+    }
+    else
+    {
+        const vectorField& impulse = cloud_.fluidImpulse();
+        for (label i = 0; i < n; ++i)
+        {
+            exchanged[i] = impulse[i] - deltaT*notExchangedForce_[i];
+        }
+    }
+
+    // To the cells, with the shares of the void fraction model
+    vectorField cellImpulse(mesh_.nCells(), Zero);
+    scalarField cellDragCoeff(mesh_.nCells(), Zero);
+    impulseToGrains_ = Zero;
+    for (label i = 0; i < n; ++i)
+    {
+        impulseToGrains_ += exchanged[i];
+        if (shareInMesh_[i] <= 0)
+        {
+            continue;
+        }
+        for (label k = shareStart_[i]; k < shareStart_[i + 1]; ++k)
+        {
+            const scalar w = shareFractions_[k]/shareInMesh_[i];
+            cellImpulse[shareCells_[k]] -= w*exchanged[i];
+            cellDragCoeff[shareCells_[k]] += w*dragCoeff_[i];
+        }
+    }
+
+    const scalarField& V = mesh_.V();
+    particleDragCoeff_.primitiveFieldRef() = cellDragCoeff/(rho_*V);
+    particleDragCoeff_.correctBoundaryConditions();
+
+    // Semi-implicit: f_p - K_c U^{n+1} = impulse/(rho V dt) + K_c (U^n - U^{n+1})
+    particleForce_.primitiveFieldRef() =
+        cellImpulse/(rho_*V*deltaT)
+      + particleDragCoeff_.primitiveField()*U_.primitiveField();
+    particleForce_.correctBoundaryConditions();
+
+    // The fluid's side of the balance, from the source field itself
+    impulseToFluid_ =
+        -gSum
+        (
+            rho_*V*deltaT
+           *(
+                particleForce_.primitiveField()
+              - particleDragCoeff_.primitiveField()*U_.primitiveField()
+            )
+        );
+}
+
+
+void Foam::demFluidCoupling::updateVoidFraction()
+{
+    const label n = cloud_.size();
+    const UList<scalar>& d = cloud_.diameter();
+
+    scalarField solidVolume(mesh_.nCells(), Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar Vp = constant::mathematical::pi*pow3(d[i])/6;
+        for (label k = shareStart_[i]; k < shareStart_[i + 1]; ++k)
+        {
+            solidVolume[shareCells_[k]] += Vp*shareFractions_[k];
+        }
+    }
+
+    alpha_.primitiveFieldRef() = 1 - solidVolume/mesh_.V();
+    alpha_.correctBoundaryConditions();
+
+    if (smoothingLength_ > 0)
+    {
+        // One implicit diffusion step over the smoothing length: keeps the
+        // solid volume (zero-gradient walls) and spreads grains over cells
+        // only a few diameters wide
+        volScalarField alphaSmooth("alphaSmooth", alpha_);
+        const dimensionedScalar diffusivity
+        (
+            "smoothingDiffusivity",
+            dimArea,
+            sqr(smoothingLength_)
+        );
+        fvScalarMatrix smoothing
+        (
+            fvm::Sp(dimensionedScalar("one", dimless, 1.0), alphaSmooth)
+          - fvm::laplacian(diffusivity, alphaSmooth)
+         ==
+            alpha_
+        );
+        smoothing.solve(mesh_.solverDict("alphaSmoothing"));
+        alpha_ = alphaSmooth;
+    }
+
+    nClipped_ = 0;
+    scalarField& a = alpha_.primitiveFieldRef();
+    forAll(a, celli)
+    {
+        if (a[celli] < alphaMin_)
+        {
+            a[celli] = alphaMin_;
+            ++nClipped_;
+        }
+    }
+    reduce(nClipped_, sumOp<label>());
+    alpha_.correctBoundaryConditions();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demFluidCoupling::demFluidCoupling
+(
+    const fvMesh& mesh,
+    demCloud& cloud,
+    const volVectorField& U,
+    const volScalarField& p,
+    const incompressible::turbulenceModel& turbulence,
+    const dimensionedScalar& rho,
+    volScalarField& alpha,
+    volVectorField& particleForce,
+    volScalarField& particleDragCoeff
+)
+:
+    mesh_(mesh),
+    cloud_(cloud),
+    U_(U),
+    p_(p),
+    turbulence_(turbulence),
+    rho_(rho.value()),
+    alpha_(alpha),
+    particleForce_(particleForce),
+    particleDragCoeff_(particleDragCoeff),
+    dict_(cloud.dict().subDict("coupling")),
+    voidFraction_(voidFractionModel::New(dict_, mesh)),
+    forceModels_(),
+    alphaMin_
+    (
+        dict_.getCheckOrDefault<scalar>("alphaMin", 0.3, scalarMinMax(SMALL, 1))
+    ),
+    smoothingLength_
+    (
+        dict_.getCheckOrDefault<scalar>
+        (
+            "smoothingLength", 0, scalarMinMax::ge(0)
+        )
+    ),
+    frozenUntil_(dict_.getOrDefault<scalar>("frozenUntil", 0)),
+    nSubSteps_(0),
+    centreCell_(),
+    owner_(),
+    shareStart_(),
+    shareCells_(),
+    shareFractions_(),
+    shareInMesh_(),
+    notExchangedForce_(),
+    forceOrigId_(),
+    dragCoeff_(),
+    impulseToGrains_(Zero),
+    impulseToFluid_(Zero),
+    nClipped_(0),
+    demTime_(0),
+    couplingTime_(0),
+    demTimeTotal_(0),
+    couplingTimeTotal_(0)
+{
+    // The laminar viscosity of the fluid (Newtonian transportProperties)
+    const scalar nu =
+        mesh.lookupObject<IOdictionary>("transportProperties")
+       .get<dimensionedScalar>("nu").value();
+
+    const fluidForceModel::fluidProperties fluid{rho_, nu, cloud.gravity()};
+
+    const wordList modelNames(dict_.get<wordList>("forceModels"));
+    forceModels_.setSize(modelNames.size());
+    forAll(modelNames, modeli)
+    {
+        forceModels_.set
+        (
+            modeli,
+            fluidForceModel::New(modelNames[modeli], dict_, fluid)
+        );
+    }
+
+    // DEM steps per CFD step: a whole number (paper: 1e-4/1e-6 = 100)
+    const scalar cfdStep = mesh.time().deltaTValue();
+    const scalar demStep = cloud.deltaT();
+    nSubSteps_ = label(std::round(cfdStep/demStep));
+    if (nSubSteps_ < 1 || mag(nSubSteps_*demStep - cfdStep) > 1e-6*cfdStep)
+    {
+        FatalIOErrorInFunction(cloud.dict())
+            << "The CFD step deltaT = " << cfdStep
+            << " of system/controlDict is not a whole multiple of the DEM"
+            << " step timeStep = " << demStep << nl
+            << exit(FatalIOError);
+    }
+    if (mesh.time().controlDict().getOrDefault("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(mesh.time().controlDict())
+            << "adjustTimeStep must be off with a DEM cloud: the coupling"
+            << " interval is a fixed number of DEM steps" << nl
+            << exit(FatalIOError);
+    }
+
+    cloud_.setTime(mesh.time().value());
+    cloud_.freeze(frozen());
+
+    Info<< "demFluidCoupling: " << cloud_.size() << " grains, "
+        << nSubSteps_ << " DEM steps of " << demStep << " s per CFD step, "
+        << "void fraction " << voidFraction_->type()
+        << ", forces " << modelNames
+        << ", frozen until " << frozenUntil_ << " s" << endl;
+
+    locateGrains();
+    updateVoidFraction();
+    particleForce_ = dimensionedVector(particleForce_.dimensions(), Zero);
+    particleDragCoeff_ = dimensionedScalar(particleDragCoeff_.dimensions(), Zero);
+    updateGrainForces();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::demFluidCoupling::frozen() const
+{
+    // The step ending at the current time is frozen if it ends by
+    // frozenUntil (a small tolerance for the time's round-off)
+    return mesh_.time().value() <= frozenUntil_ + 1e-9*mesh_.time().deltaTValue();
+}
+
+
+void Foam::demFluidCoupling::evolve()
+{
+    clockValue timer(true);
+
+    const bool isFrozen = frozen();
+    cloud_.freeze(isFrozen);
+    cloud_.evolve(nSubSteps_);
+    demTime_ = double(timer.elapsed());
+    timer.update();
+
+    locateGrains();
+    exchangeMomentum(isFrozen);
+    updateVoidFraction();
+
+    couplingTime_ = double(timer.elapsed());
+    demTimeTotal_ += demTime_;
+    couplingTimeTotal_ += couplingTime_;
+}
+
+
+void Foam::demFluidCoupling::updateGrainForces()
+{
+    clockValue timer(true);
+
+    const label n = cloud_.size();
+    const UList<vector>& x = cloud_.position();
+    const UList<vector>& v = cloud_.velocity();
+    const UList<scalar>& d = cloud_.diameter();
+
+    // Fluid quantities at the grains, in SI (p and the stresses are
+    // kinematic in the solver)
+    const volVectorField gradP("gradP", rho_*fvc::grad(p_));
+    const volScalarField nuEff(turbulence_.nuEff());
+    const volVectorField divTau
+    (
+        "divTau",
+        rho_
+       *(
+            fvc::laplacian(nuEff, U_)
+          + fvc::div(nuEff*dev2(T(fvc::grad(U_))))
+        )
+    );
+
+    // The interstitial velocity the grains see: the superficial velocity
+    // reconstructed from the face fluxes, over alpha. It satisfies
+    // continuity cell by cell (alpha U = U_superficial), where the cell
+    // value of U does not at a jump of alpha: the pressure kink at the
+    // edge of a bed is smeared by the cell-centred gradient, and the edge
+    // cells' U is then 40 % low (tests/cases/ergunPackedBed).
+    const surfaceScalarField& phi =
+        mesh_.lookupObject<surfaceScalarField>("phi");
+    const volVectorField Ugrain
+    (
+        IOobject("Ugrain", mesh_.time().timeName(), mesh_),
+        fvc::reconstruct(phi)/alpha_,
+        U_.boundaryField().types()
+    );
+
+    const dictionary schemes
+    (
+        dict_.subOrEmptyDict("interpolationSchemes")
+    );
+    dictionary interpDict;
+    interpDict.add("Ugrain", schemes.getOrDefault<word>("U", "cellPoint"));
+    autoPtr<interpolation<vector>> interpU
+    (
+        interpolation<vector>::New(interpDict, Ugrain)
+    );
+
+    vectorField Uf(n, Zero);
+    scalarField K(n, Zero);
+    vectorField exchangedForce(n, Zero);
+    vectorField notExchanged(n, Zero);
+
+    for (label i = 0; i < n; ++i)
+    {
+        if (owner_[i] != Pstream::myProcNo())
+        {
+            continue;
+        }
+        const label celli = centreCell_[i];
+
+        const fluidForceModel::grain grain{d[i], v[i]};
+        const fluidForceModel::fluidAtGrain fluid
+        {
+            interpU->interpolate(x[i], celli),
+            alpha_[celli],
+            gradP[celli],
+            divTau[celli]
+        };
+
+        Uf[i] = fluid.U;
+        for (const fluidForceModel& model : forceModels_)
+        {
+            // Drag coefficients are always exchanged (their reaction is
+            // the drag on the fluid)
+            model.add
+            (
+                grain,
+                fluid,
+                model.exchangedWithFluid() ? exchangedForce[i] : notExchanged[i],
+                K[i]
+            );
+        }
+    }
+
+    // Every processor runs the same DEM: sum the owners' values
+    Pstream::listCombineGather(Uf, plusEqOp<vector>());
+    Pstream::listCombineScatter(Uf);
+    Pstream::listCombineGather(K, plusEqOp<scalar>());
+    Pstream::listCombineScatter(K);
+    Pstream::listCombineGather(exchangedForce, plusEqOp<vector>());
+    Pstream::listCombineScatter(exchangedForce);
+    Pstream::listCombineGather(notExchanged, plusEqOp<vector>());
+    Pstream::listCombineScatter(notExchanged);
+
+    cloud_.fluidVelocity() = Uf;
+    cloud_.fluidDragCoeff() = K;
+    cloud_.fluidForce() = exchangedForce + notExchanged;
+
+    dragCoeff_.transfer(K);
+    notExchangedForce_.transfer(notExchanged);
+    forceOrigId_ = cloud_.origId();
+
+    const scalar t = double(timer.elapsed());
+    couplingTime_ += t;
+    couplingTimeTotal_ += t;
+}
+
+
+void Foam::demFluidCoupling::report(Ostream& os, const scalar fluidTime) const
+{
+    os  << "DEM: " << (frozen() ? "frozen" : "moving") << ", "
+        << nSubSteps_ << " sub-steps, grains " << cloud_.size()
+        << ", contacts " << cloud_.nContacts()
+        << " (wall " << cloud_.nWallContacts() << ")"
+        << ", removed " << cloud_.nRemoved()
+        << " (" << cloud_.removedMass() << " kg)" << nl
+        << "coupling: alpha min " << gMin(alpha_.primitiveField())
+        << ", clipped cells " << nClipped_
+        << ", exchange impulse to grains " << impulseToGrains_
+        << " to fluid " << impulseToFluid_ << " N s" << nl
+        << "wall time: fluid " << fluidTime << " s, DEM " << demTime_
+        << " s, coupling " << couplingTime_ << " s (totals DEM "
+        << demTimeTotal_ << " s, coupling " << couplingTimeTotal_ << " s)"
+        << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,281 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::demFluidCoupling
+
+Group
+    grpDemCoupling
+
+Description
+    Unresolved two-way CFD-DEM coupling of efaDemFoam's fluid with a
+    demCloud (paper Sec. 4.2: DEM step 1e-6 s, CFD step 1e-4 s, grains fixed
+    for the first 1 s, Di Felice drag, pressure-gradient, viscous and
+    buoyancy forces).
+
+    Per CFD step (evolve(), before the fluid is solved):
+    -# the DEM advances nSubSteps = deltaT_CFD/deltaT_DEM steps (a whole
+       number, else FatalIOError) with the fluid forces of the last fluid
+       solution; while frozen (t < frozenUntil) the grains stay put and the
+       DEM is skipped;
+    -# the impulse I_i the drag-type forces gave each grain over the step
+       goes to the fluid with the opposite sign, shared among the cells the
+       grain occupies as the void fraction model shares its volume, and
+       semi-implicitly as OpenFOAM's KinematicCloud does:
+       \f[
+           f_p = -\frac{\sum_i w_{ic} I_i}{\rho V_c \Delta t} + K_c U^n,
+           \quad K_c = \frac{\sum_i w_{ic} K_i}{\rho V_c}
+       \f]
+       so that the source f_p - K_c U^{n+1} is exactly -sum I/dt when the
+       fluid velocity has converged (Newton's third law; the log prints
+       both sums);
+    -# alpha = 1 - (solid volume)/V_c, bounded below by alphaMin (the count
+       of clipped cells is logged), optionally smoothed by one implicit
+       diffusion step of length smoothingLength (conserves the solid
+       volume).
+
+    After the fluid solve (updateGrainForces()): the fluid velocity
+    (interpolated), alpha, pressure gradient and stress divergence at every
+    grain give, through the forceModels, the drag coefficient K_i, the
+    explicit force and the fluid velocity that the DEM uses in the next
+    step.
+
+    Parallel: the cloud is replicated on every processor. Each grain belongs
+    to the lowest-numbered processor whose mesh holds its centre; that
+    processor evaluates its fluid forces, and the per-grain arrays are
+    summed over processors, so every processor runs the same DEM. Volume
+    and momentum shares go to each processor's own cells.
+
+    Grains outside the CFD mesh (inside the specimen tube below the channel
+    bottom, which the mesh does not include) feel no fluid force; the parts
+    of grains that lie inside the mesh still displace fluid.
+
+Usage
+    In constant/demCloudProperties:
+    \verbatim
+    coupling
+    {
+        voidFractionModel   divided;    // or centre
+        alphaMin            0.3;
+        smoothingLength     0;          // [m], 0: no smoothing
+        forceModels         (diFeliceDrag pressureGradient viscousForce
+                             archimedesBuoyancy);
+        frozenUntil         1;          // [s], paper Sec. 4.2
+        interpolationSchemes
+        {
+            U               cellPoint;
+        }
+    }
+    \endverbatim
+
+    \table
+        Property          | Description                        | Required | Default
+        voidFractionModel | centre or divided                  | no  | divided
+        alphaMin          | lower bound of alpha               | no  | 0.3
+        smoothingLength   | diffusion smoothing length [m]     | no  | 0
+        forceModels       | list of fluid force models         | yes |
+        frozenUntil       | grains fixed until this time [s]   | no  | 0
+        interpolationSchemes | of U at the grains (cell, cellPoint) | no | U cellPoint
+    \endtable
+
+SourceFiles
+    demFluidCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demFluidCoupling_H
+#define demFluidCoupling_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "turbulentTransportModel.H"
+#include "demCloud.H"
+#include "fluidForceModel.H"
+#include "voidFractionModel.H"
+#include "PtrList.H"
+#include "clockValue.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class demFluidCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class demFluidCoupling
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        demCloud& cloud_;
+
+        const volVectorField& U_;
+
+        //- Kinematic pressure [m2/s2]
+        const volScalarField& p_;
+
+        const incompressible::turbulenceModel& turbulence_;
+
+        //- Fluid density [kg/m3]
+        const scalar rho_;
+
+        volScalarField& alpha_;
+
+        volVectorField& particleForce_;
+
+        volScalarField& particleDragCoeff_;
+
+        //- The 'coupling' dictionary
+        const dictionary dict_;
+
+        autoPtr<voidFractionModel> voidFraction_;
+
+        PtrList<fluidForceModel> forceModels_;
+
+        const scalar alphaMin_;
+
+        const scalar smoothingLength_;
+
+        const scalar frozenUntil_;
+
+        //- DEM steps per CFD step
+        label nSubSteps_;
+
+        //- Cell of each grain's centre on this processor (-1: not here)
+        labelList centreCell_;
+
+        //- Processor that evaluates each grain's fluid forces
+        labelList owner_;
+
+        //- The cells of this processor holding part of each grain and
+        //  their volume fractions (compressed rows: grain i has entries
+        //  shareStart_[i] .. shareStart_[i+1]-1)
+        labelList shareStart_;
+        DynamicList<label> shareCells_;
+        DynamicList<scalar> shareFractions_;
+
+        //- Fraction of each grain inside the whole mesh
+        scalarField shareInMesh_;
+
+        //- The part of fluidForce that is not exchanged (model A), per
+        //  grain, and the origIds it was set for
+        vectorField notExchangedForce_;
+        labelList forceOrigId_;
+
+        //- Drag coefficient of each grain from the last update [kg/s]
+        scalarField dragCoeff_;
+
+        //- Momentum balance of the last step [N s]: to the grains, to the
+        //  fluid
+        vector impulseToGrains_;
+        vector impulseToFluid_;
+
+        //- Cells clipped at alphaMin in the last step
+        label nClipped_;
+
+        //- Wall time split [s] of the last step and in total (wall clock)
+        scalar demTime_;
+        scalar couplingTime_;
+        scalar demTimeTotal_;
+        scalar couplingTimeTotal_;
+
+
+    // Private Member Functions
+
+        //- Locate the grains' centres, decide the owning processor, and
+        //  share the grains among the cells
+        void locateGrains();
+
+        //- The exchange source from the cloud's impulses
+        void exchangeMomentum(const bool frozen);
+
+        //- alpha from the grains' volume
+        void updateVoidFraction();
+
+
+public:
+
+    //- Runtime type information
+    ClassName("demFluidCoupling");
+
+
+    // Constructors
+
+        //- Construct from the fluid, the cloud and the 'coupling'
+        //  dictionary of the cloud's settings
+        demFluidCoupling
+        (
+            const fvMesh& mesh,
+            demCloud& cloud,
+            const volVectorField& U,
+            const volScalarField& p,
+            const incompressible::turbulenceModel& turbulence,
+            const dimensionedScalar& rho,
+            volScalarField& alpha,
+            volVectorField& particleForce,
+            volScalarField& particleDragCoeff
+        );
+
+        //- No copy construct
+        demFluidCoupling(const demFluidCoupling&) = delete;
+
+        //- No copy assignment
+        void operator=(const demFluidCoupling&) = delete;
+
+
+    // Member Functions
+
+        //- DEM steps per CFD step
+        label nSubSteps() const
+        {
+            return nSubSteps_;
+        }
+
+        //- Are the grains frozen at the current time?
+        bool frozen() const;
+
+        //- Advance the DEM over the CFD step, then set the exchange terms
+        //  and alpha for the fluid solve
+        void evolve();
+
+        //- Fluid forces on the grains from the current fluid, for the next
+        //  DEM advance
+        void updateGrainForces();
+
+        //- Momentum given to the grains by the exchanged forces in the last
+        //  step, and minus the momentum given to the fluid [N s]
+        const vector& impulseToGrains() const
+        {
+            return impulseToGrains_;
+        }
+
+        const vector& impulseToFluid() const
+        {
+            return impulseToFluid_;
+        }
+
+        //- One log line per CFD step in OpenFOAM's style
+        void report(Ostream& os, const scalar fluidTime) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

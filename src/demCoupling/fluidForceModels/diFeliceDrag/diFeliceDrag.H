@@ -1,0 +1,121 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::diFeliceDrag
+
+Group
+    grpDemCoupling
+
+Description
+    Drag of a grain in a bed, Di Felice (1994), Int. J. Multiphase Flow
+    20(1), 153-159, as CFDEMcoupling-PUBLIC 3.8.1 (DiFeliceDrag) applies it:
+    \f[
+        Re_p = \frac{d\,\alpha\,|U_r|}{\nu}, \quad
+        C_d = \left(0.63 + \frac{4.8}{\sqrt{Re_p}}\right)^2, \quad
+        \chi = 3.7 - 0.65 \exp\left(-\frac{(1.5 - \log_{10} Re_p)^2}{2}\right)
+    \f]
+    \f[
+        \vec F_d = \frac{1}{2} C_d \rho \frac{\pi d^2}{4} |U_r| \vec U_r
+            \alpha^{2-\chi}, \quad \vec U_r = \vec U_f - \vec v
+    \f]
+    with alpha clamped to [alphaMin, 1] (CFDEMcoupling: 0.3). Written as
+    K (U_f - v) with C_d |U_r| = (0.63 sqrt|U_r| + 4.8 sqrt(nu/(d alpha)))^2,
+    which stays finite as U_r -> 0.
+
+Usage
+    In the coupling dictionary:
+    \verbatim
+    forceModels     (diFeliceDrag ...);
+    diFeliceDragCoeffs
+    {
+        alphaMin    0.3;    // lower clamp of alpha (CFDEMcoupling)
+    }
+    \endverbatim
+
+    \table
+        Property | Description                   | Required | Default
+        alphaMin | lower clamp of alpha in (0,1] | no       | 0.3
+    \endtable
+
+SourceFiles
+    diFeliceDrag.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef diFeliceDrag_H
+#define diFeliceDrag_H
+
+#include "fluidForceModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class diFeliceDrag Declaration
+\*---------------------------------------------------------------------------*/
+
+class diFeliceDrag
+:
+    public fluidForceModel
+{
+    // Private Data
+
+        //- Lower clamp of the fluid volume fraction
+        const scalar alphaMin_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("diFeliceDrag");
+
+
+    // Constructors
+
+        //- Construct from the coupling dictionary and the fluid
+        diFeliceDrag(const dictionary& dict, const fluidProperties& fluid);
+
+
+    //- Destructor
+    virtual ~diFeliceDrag() = default;
+
+
+    // Member Functions
+
+        //- Drag-type: its reaction enters the fluid
+        virtual bool exchangedWithFluid() const
+        {
+            return true;
+        }
+
+        //- Add the force on one grain
+        virtual void add
+        (
+            const grain& p,
+            const fluidAtGrain& f,
+            vector& explicitForce,
+            scalar& dragCoeff
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,126 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dividedVoidFraction.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dividedVoidFraction, 0);
+    addToRunTimeSelectionTable(voidFractionModel, dividedVoidFraction, dictionary);
+}
+
+constexpr Foam::label Foam::dividedVoidFraction::nParts;
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::dividedVoidFraction::dividedVoidFraction
+(
+    const dictionary& dict,
+    const polyMesh& mesh
+)
+:
+    voidFractionModel(dict, mesh)
+{
+    // 14 directions: 8 cube diagonals, 6 axes
+    FixedList<vector, 14> dirs;
+    label n = 0;
+    for (const scalar sx : {-1.0, 1.0})
+    {
+        for (const scalar sy : {-1.0, 1.0})
+        {
+            for (const scalar sz : {-1.0, 1.0})
+            {
+                dirs[n++] = vector(sx, sy, sz)/std::sqrt(3.0);
+            }
+        }
+    }
+    for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+    {
+        vector e(Zero);
+        e[cmpt] = 1;
+        dirs[n++] = e;
+        dirs[n++] = -e;
+    }
+
+    const scalar r1 = std::cbrt(8.0/29.0);
+    const scalar r2 = std::cbrt(22.0/29.0);
+    const scalar c = std::cos(0.25*constant::mathematical::pi);
+    const scalar s = std::sin(0.25*constant::mathematical::pi);
+
+    n = 0;
+    unitOffsets_[n++] = Zero;
+    for (const vector& e : dirs)
+    {
+        unitOffsets_[n++] = r1*e;
+    }
+    for (const vector& e : dirs)
+    {
+        // turned 45 degrees about z
+        unitOffsets_[n++] = r2*vector(c*e.x() - s*e.y(), s*e.x() + c*e.y(), e.z());
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::dividedVoidFraction::cellShares
+(
+    const point& x,
+    const scalar d,
+    const label centreCell,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& fractions
+) const
+{
+    cells.clear();
+    fractions.clear();
+
+    const scalar R = 0.5*d;
+    const scalar share = 1.0/nParts;
+
+    // A grain wholly outside this processor's mesh (e.g. deep in the
+    // specimen tube below the channel) has no share here
+    if (centreCell < 0 && !mesh_.bounds().overlaps(x, sqr(R)))
+    {
+        return;
+    }
+
+    for (const vector& offset : unitOffsets_)
+    {
+        const label celli = findCellNear(x + R*offset, centreCell);
+        if (celli < 0)
+        {
+            continue;
+        }
+
+        // Merge with a cell already listed (few entries: linear search)
+        label k = cells.find(celli);
+        if (k < 0)
+        {
+            cells.append(celli);
+            fractions.append(share);
+        }
+        else
+        {
+            fractions[k] += share;
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,65 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "voidFractionModel.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(voidFractionModel, 0);
+    defineRunTimeSelectionTable(voidFractionModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::voidFractionModel::voidFractionModel
+(
+    const dictionary&,
+    const polyMesh& mesh
+)
+:
+    mesh_(mesh)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::voidFractionModel::findCellNear
+(
+    const point& p,
+    const label hint
+) const
+{
+    if (hint >= 0)
+    {
+        if (mesh_.pointInCell(p, hint))
+        {
+            return hint;
+        }
+        // A sub-point of a grain lies within a grain radius of its centre:
+        // nearly always in the centre's cell or a face neighbour
+        for (const label nbr : mesh_.cellCells()[hint])
+        {
+            if (mesh_.pointInCell(p, nbr))
+            {
+                return nbr;
+            }
+        }
+    }
+    return mesh_.findCell(p);
+}
+
+
+// ************************************************************************* //
