@@ -656,6 +656,17 @@ Foam::demCloud::demCloud
     const word& cloudName
 )
 :
+    regIOobject
+    (
+        IOobject
+        (
+            cloudName,
+            runTime.timeName(),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        )
+    ),
     time_(runTime),
     meshPtr_(meshPtr),
     name_(cloudName),

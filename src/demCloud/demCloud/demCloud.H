@@ -122,6 +122,7 @@ SourceFiles
 #define demCloud_H
 
 #include "IOdictionary.H"
+#include "regIOobject.H"
 #include "DynamicList.H"
 #include "vectorField.H"
 #include "boundBox.H"
@@ -143,6 +144,8 @@ class polyMesh;
 \*---------------------------------------------------------------------------*/
 
 class demCloud
+:
+    public regIOobject
 {
 public:
 
@@ -504,6 +507,13 @@ public:
             //- Write the cloud into time folder 'instance' (default: the
             //  current time of time_)
             void write(const word& instance = word::null) const;
+
+            //- The cloud is registered on the Time (so that function
+            //  objects find it by name) but writes itself through write()
+            virtual bool writeData(Ostream&) const
+            {
+                return true;
+            }
 };
 
 
