@@ -738,7 +738,9 @@ Foam::demCloud::demCloud
             file.expand();
             if (!file.isAbsolute())
             {
-                file = runTime.path()/file;
+                // the case, not processorN/: every processor reads the
+                // same table (the cloud is replicated)
+                file = runTime.globalPath()/file;
             }
             readInitialParticles(file);
         }
