@@ -36,7 +36,8 @@ inline bool Foam::demWalls::near
                 return false;
             }
             const vector lateral(d - dist*e.p1);
-            if (magSqr(lateral) > sqr(e.radius))
+            // Unbounded planes have radius VGREAT: do not square it
+            if (e.radius < ROOTVGREAT && magSqr(lateral) > sqr(e.radius))
             {
                 return false;
             }
