@@ -1,0 +1,548 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "erosionMonitor.H"
+#include "erosionSummary.H"
+#include "erosionSignalAnalysis.H"
+#include "demCloud.H"
+#include "fvMesh.H"
+#include "Time.H"
+#include "OFstream.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(erosionMonitor, 0);
+    addToRunTimeSelectionTable(functionObject, erosionMonitor, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::demCloud& Foam::functionObjects::erosionMonitor::cloud() const
+{
+    const demCloud* cloudPtr = time_.findObject<demCloud>(cloudName_);
+    if (!cloudPtr)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << ": no demCloud " << cloudName_
+            << " is registered on the Time" << exit(FatalError);
+    }
+    return *cloudPtr;
+}
+
+
+void Foam::functionObjects::erosionMonitor::summarise()
+{
+    if (summarised_)
+    {
+        return;
+    }
+    summarised_ = true;
+
+    if (times_.empty())
+    {
+        Log << type() << " " << name() << ": no sample, no summary" << endl;
+        return;
+    }
+
+    const scalar start = erosionStartGiven_ ? erosionStart_ : times_.first();
+
+    List<scalarList> heights(heights_.size());
+    forAll(heights, i)
+    {
+        heights[i] = heights_[i];
+    }
+
+    const erosionSummary summary
+    (
+        times_,
+        heights,
+        initialHeightGiven_ ? initialHeights_ : scalarList(),
+        start,
+        cutoffFrequency_,
+        protrusion_,
+        names_
+    );
+
+    // Mean applied shear stress over the analysed interval
+    label nTau = 0;
+    scalar tauSum = 0;
+    forAll(tau_, j)
+    {
+        if (tauTimes_[j] >= start - 1e-12*max(mag(start), 1))
+        {
+            tauSum += tau_[j];
+            ++nTau;
+        }
+    }
+    const bool haveTau = nTau > 0;
+    const scalar tauMean = haveTau ? tauSum/nTau : 0;
+
+    // Summary in the log and in erosionSummary.dat
+    const auto writeSummary = [&](Ostream& os)
+    {
+        os.writeEntry("cutoffFrequency", cutoffFrequency_);
+        os.writeEntry("filterSigma",
+            cutoffFrequency_ > 0
+          ? erosionSignalAnalysis::filterSigma(cutoffFrequency_)
+          : 0
+        );
+        forAll(names_, i)
+        {
+            os.writeEntry(word("initialHeight" + names_[i]), initialHeights_[i]);
+            os.writeEntry(word("finalHeight" + names_[i]), heights_[i].last());
+        }
+        summary.write(os);
+        os.writeEntry("specimenGrains", specimenGrains_.size());
+        os.writeEntry("specimenMass", specimenMass_);
+        os.writeEntry("erodedGrains", nLeft_);
+        os.writeEntry("erodedMass", massLeft_);
+        os.writeEntry("removedGrains", nRemoved_);
+        os.writeEntry("removedMass", removedMass_);
+        if (haveTau)
+        {
+            os.writeEntry("appliedShearStress", tauMean);
+        }
+    };
+
+    Log << type() << " " << name() << " summary (times [s], heights [m],"
+        << " rates [mm/h], stress [Pa], mass [kg]):" << nl;
+    if (log)
+    {
+        writeSummary(Info);
+        Info<< endl;
+    }
+
+    if (Pstream::master() && writeToFile())
+    {
+        autoPtr<OFstream> osPtr(createFile("erosionSummary"));
+        OFstream& os = osPtr();
+        os.precision(writePrecision_);
+        writeHeader(os, "EFA erosion summary (paper Sec. 3.1)");
+        writeHeaderValue(os, "time [s]", time_.timeName());
+        writeCommented
+        (
+            os,
+            "units: times [s], heights [m], rates [mm/h], stress [Pa],"
+            " mass [kg]"
+        );
+        os  << nl;
+        writeSummary(os);
+    }
+
+    // The (tau, zdot) point of this run
+    if (curveFile_.empty())
+    {
+        return;
+    }
+    if (!haveTau)
+    {
+        WarningInFunction
+            << type() << " " << name() << ": no applied shear stress '"
+            << shearStressPatch_ << ":appliedShearStress' from "
+            << shearStressFrom_ << " in the analysed interval: nothing"
+            << " appended to " << curveFile_ << endl;
+        return;
+    }
+    if (!summary.valid() || (summary.nEroded() && !summary.rateResolved()))
+    {
+        WarningInFunction
+            << type() << " " << name() << ": the erosion rate is not"
+            << " resolved (" << summary.nSamples() << " samples, "
+            << summary.nEroded() << " channels eroded by the first):"
+            << " nothing appended to " << curveFile_ << endl;
+        return;
+    }
+
+    const scalar rate = summary.nEroded() ? summary.erosionRate() : 0;
+
+    if (Pstream::master())
+    {
+        mkDir(curveFile_.path());
+        OFstream os
+        (
+            curveFile_,
+            IOstream::ASCII,
+            IOstream::currentVersion,
+            IOstream::UNCOMPRESSED,
+            true
+        );
+        os.precision(writePrecision_);
+        os  << "# " << time_.globalPath().c_str() << " (" << type() << " "
+            << name() << ", t = " << time_.timeName() << " s): "
+            << summary.nEroded() << "/" << summary.nChannels()
+            << " channels eroded in " << summary.duration() << " s";
+        if (!summary.nEroded())
+        {
+            os  << ", zdot < " << summary.erosionRateUpperBound() << " mm/h";
+        }
+        os  << nl << tauMean << token::TAB << rate << endl;
+    }
+
+    Log << type() << " " << name() << ": appended (tau, zdot) = ("
+        << tauMean << " Pa, " << rate << " mm/h) to " << curveFile_ << nl
+        << endl;
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::erosionMonitor::writeFileHeader
+(
+    Ostream& os
+) const
+{
+    const specimenSurface& s = surfacePtr_();
+
+    writeHeader(os, "EFA erosion monitor: specimen surface and eroded grains");
+    writeHeaderValue(os, "cloud", cloudName_);
+    writeHeaderValue(os, "centre [m]", s.centre());
+    writeHeaderValue(os, "radius [m]", s.radius());
+    writeHeaderValue(os, "flowDirection", s.flowDirection());
+    writeHeaderValue(os, "verticalDirection", s.verticalDirection());
+    writeHeaderValue(os, "nTopGrains", s.nTopGrains());
+    writeHeaderValue(os, "depth [m]", s.depth());
+    writeHeaderValue(os, "regionTop [m]", s.regionTop());
+    writeHeaderValue(os, "protrusion [m]", protrusion_);
+    writeCommented(os, "Time [s]");
+    for (const word& n : names_)
+    {
+        writeTabbed(os, "h" + n + " [m]");
+    }
+    for (const word& n : names_)
+    {
+        writeTabbed(os, "drop" + n + " [m]");
+    }
+    writeTabbed(os, "nInRegion [-]");
+    writeTabbed(os, "nEroded [-]");
+    writeTabbed(os, "erodedMass [kg]");
+    writeTabbed(os, "nRemoved [-]");
+    writeTabbed(os, "removedMass [kg]");
+    if (shearStressFrom_.size())
+    {
+        writeTabbed(os, "tauApplied [Pa]");
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::erosionMonitor::erosionMonitor
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict),
+    cloudName_("demCloud"),
+    surfacePtr_(),
+    names_(),
+    protrusion_(erosionSignalAnalysis::protrusionDefault),
+    initialHeightGiven_(false),
+    initialHeightValue_(0),
+    erosionStartGiven_(false),
+    erosionStart_(0),
+    cutoffFrequency_(10),
+    shearStressFrom_(),
+    shearStressPatch_("specimen"),
+    curveFile_(),
+    initialHeights_(),
+    specimenGrains_(),
+    specimenMass_(0),
+    times_(),
+    heights_(),
+    tauTimes_(),
+    tau_(),
+    nInRegion_(0),
+    nLeft_(0),
+    massLeft_(0),
+    nRemoved_(0),
+    removedMass_(0),
+    summarised_(false)
+{
+    read(dict);
+
+    writeFileHeader(file());
+
+    // The state at the start time (the function objects are constructed
+    // before the first time step, after the solver has built the cloud):
+    // the initial heights and the specimen grains
+    sample();
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::functionObjects::erosionMonitor::~erosionMonitor()
+{
+    // A run that stops without Time::run() ending the loop still reports.
+    // Uses only the stored series: the cloud may already be gone.
+    summarise();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    cloudName_ = dict.lookupOrDefault<word>("cloud", "demCloud");
+    if (!time_.foundObject<demCloud>(cloudName_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'cloud': no demCloud " << cloudName_
+            << " is registered on the Time (does the case have"
+            << " constant/" << cloudName_ << "Properties, and does the"
+            << " solver build the cloud?)" << exit(FatalIOError);
+    }
+
+    surfacePtr_.reset(new specimenSurface(dict));
+    const label nWindows = surfacePtr_->nWindows();
+
+    if (times_.size() && heights_.size() != nWindows)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'nWindows': cannot change from " << heights_.size()
+            << " to " << nWindows << " during the run" << exit(FatalIOError);
+    }
+    names_.setSize(nWindows);
+    forAll(names_, i)
+    {
+        names_[i] = "Ch" + Foam::name(i + 1);
+    }
+    heights_.setSize(nWindows);
+
+    protrusion_ =
+        dict.getCheckOrDefault<scalar>
+        (
+            "protrusion",
+            erosionSignalAnalysis::protrusionDefault,
+            [](const scalar x) { return x > 0; }
+        );
+
+    initialHeightGiven_ =
+        dict.readIfPresent("initialHeight", initialHeightValue_);
+
+    erosionStartGiven_ = dict.readIfPresent("erosionStart", erosionStart_);
+
+    cutoffFrequency_ =
+        dict.getCheckOrDefault<scalar>
+        (
+            "cutoffFrequency",
+            10,
+            [](const scalar x) { return x >= 0; }
+        );
+
+    shearStressFrom_ = dict.lookupOrDefault<word>("shearStressFrom", word());
+    shearStressPatch_ =
+        dict.lookupOrDefault<word>("shearStressPatch", "specimen");
+
+    curveFile_.clear();
+    if (dict.readIfPresent("curveFile", curveFile_))
+    {
+        if (shearStressFrom_.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'curveFile' needs the entry 'shearStressFrom'"
+                << " (the efaWallShearStress function object giving the"
+                << " applied shear stress)" << exit(FatalIOError);
+        }
+        curveFile_.expand();
+        if (!curveFile_.isAbsolute())
+        {
+            curveFile_ = time_.globalPath()/curveFile_;
+        }
+        curveFile_.clean();
+    }
+
+    const specimenSurface& s = surfacePtr_();
+    Info<< type() << " " << name() << ":" << nl
+        << "    cloud              " << cloudName_ << nl
+        << "    specimen           centre " << s.centre() << ", radius "
+        << s.radius() << " m, flow " << s.flowDirection() << ", vertical "
+        << s.verticalDirection() << nl
+        << "    windows            " << nWindows << ", surface = mean top"
+        << " of the " << s.nTopGrains() << " highest grains" << nl
+        << "    region             " << -s.depth() << " m <= h <= "
+        << s.regionTop() << " m" << nl
+        << "    protrusion         " << protrusion_ << " m" << nl
+        << "    cutoff frequency   " << cutoffFrequency_ << " Hz" << nl;
+    if (shearStressFrom_.size())
+    {
+        Info<< "    shear stress from  " << shearStressFrom_ << " ("
+            << shearStressPatch_ << ":appliedShearStress)" << nl;
+    }
+    if (curveFile_.size())
+    {
+        Info<< "    curve file         " << curveFile_ << nl;
+    }
+    Info<< endl;
+
+    return true;
+}
+
+
+void Foam::functionObjects::erosionMonitor::sample()
+{
+    const demCloud& c = cloud();
+    const specimenSurface& s = surfacePtr_();
+
+    const UList<vector>& x = c.position();
+    const UList<scalar>& d = c.diameter();
+    const UList<label>& origId = c.origId();
+    const UList<scalar>& m = c.mass();
+
+    const scalarList h(s.surfaceHeights(x, d));
+
+    // First sample: the initial heights and the grains of the specimen
+    if (times_.empty())
+    {
+        initialHeights_ =
+            initialHeightGiven_ ? scalarList(h.size(), initialHeightValue_) : h;
+
+        specimenGrains_.clear();
+        specimenMass_ = 0;
+        forAll(x, i)
+        {
+            if (s.inRegion(x[i]))
+            {
+                specimenGrains_.set(origId[i], m[i]);
+                specimenMass_ += m[i];
+            }
+        }
+    }
+
+    // The specimen grains still in the region
+    nInRegion_ = 0;
+    label nPresent = 0;
+    scalar massPresent = 0;
+    forAll(x, i)
+    {
+        if (s.inRegion(x[i]))
+        {
+            ++nInRegion_;
+            if (specimenGrains_.found(origId[i]))
+            {
+                ++nPresent;
+                massPresent += m[i];
+            }
+        }
+    }
+    nLeft_ = specimenGrains_.size() - nPresent;
+    massLeft_ = max(specimenMass_ - massPresent, scalar(0));
+    nRemoved_ = c.nRemoved();
+    removedMass_ = c.removedMass();
+
+    const scalar t = time_.value();
+    times_.append(t);
+    forAll(h, i)
+    {
+        heights_[i].append(h[i]);
+    }
+
+    bool haveTau = false;
+    scalar tau = 0;
+    if (shearStressFrom_.size())
+    {
+        haveTau =
+            getObjectResult<scalar>
+            (
+                shearStressFrom_,
+                shearStressPatch_ + ":appliedShearStress",
+                tau
+            );
+        if (haveTau)
+        {
+            tauTimes_.append(t);
+            tau_.append(tau);
+        }
+    }
+
+    if (Pstream::master())
+    {
+        writeCurrentTime(file());
+        for (const scalar hi : h)
+        {
+            file() << token::TAB << hi;
+        }
+        forAll(h, i)
+        {
+            file() << token::TAB << initialHeights_[i] - h[i];
+        }
+        file()
+            << token::TAB << nInRegion_
+            << token::TAB << nLeft_
+            << token::TAB << massLeft_
+            << token::TAB << nRemoved_
+            << token::TAB << removedMass_;
+        if (shearStressFrom_.size())
+        {
+            // Not yet published (e.g. before its first execute): NaN-free 0
+            file() << token::TAB << (haveTau ? tau : scalar(0));
+        }
+        file() << endl;
+    }
+}
+
+
+bool Foam::functionObjects::erosionMonitor::execute()
+{
+    sample();
+    return true;
+}
+
+
+bool Foam::functionObjects::erosionMonitor::write()
+{
+    if (times_.size())
+    {
+        Log << type() << " " << name() << " write:" << nl << "    drop";
+        forAll(names_, i)
+        {
+            Log << " " << names_[i] << " "
+                << initialHeights_[i] - heights_[i].last();
+        }
+        Log << " m; eroded " << nLeft_ << " grains (" << massLeft_
+            << " kg), removed " << nRemoved_ << " (" << removedMass_
+            << " kg)" << nl << endl;
+    }
+
+    // At the end time: the summary (end() follows and does nothing more)
+    if (time_.value() >= time_.endTime().value() - 0.5*time_.deltaTValue())
+    {
+        summarise();
+    }
+
+    return true;
+}
+
+
+bool Foam::functionObjects::erosionMonitor::end()
+{
+    summarise();
+    return true;
+}
+
+
+// ************************************************************************* //

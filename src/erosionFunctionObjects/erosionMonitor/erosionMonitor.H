@@ -1,0 +1,298 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::functionObjects::erosionMonitor
+
+Group
+    grpErosionFunctionObjects
+
+Description
+    The EFA reading of a CFD-DEM run (paper Sec. 2.3, 3.1), from the DEM
+    cloud (a demCloud registered on the Time under the name 'cloud'):
+
+    - at the construction (the start time: the initial state) and every
+      execute: the top-surface height of the specimen in N windows
+      along the flow (default 3, Ch1-Ch3: the front, middle and back thirds
+      of the disc, as the paper's ultrasonic channels), each the mean of the
+      tops h + d/2 of the k highest grains of the window (specimenSurface);
+      its drop from the initial height (the height at the start time, or
+      the entry initialHeight); the grains of the specimen and their mass
+      (the grains in the specimen region at the start time), how many of
+      them have left the region (moved out, or removed from the cloud), and
+      the cloud's own removal count and mass; the applied shear stress, if
+      an efaWallShearStress function object publishes it (its result
+      \<patch\>:appliedShearStress);
+    - at the end of the run (write() at the end time, end(), or the
+      destructor of a run that stops otherwise; once): erosionSummary of
+      the height series from erosionStart, i.e. per channel the erosion time
+      t_e at which the low-pass filtered surface (FFTW, Gaussian, cutoff
+      cutoffFrequency) has dropped by the protrusion h_p = 1 mm below the
+      initial height (initialHeight if given, else the filtered height at
+      erosionStart, as the paper picks it from the signal), or "no
+      erosion" with the lower bound, and the erosion rate
+      \f[
+          \dot z = \frac{h_p}{\overline{t_e}} \quad [mm/h]
+      \f]
+      over the channels that eroded (paper Sec. 3.1); the point
+      (tau, zdot), tau the mean applied shear stress over the analysed
+      interval, is appended to curveFile in efaErosionCurve's format
+      (zdot = 0 when no channel eroded, with the upper bound in a comment),
+      so that a sweep of runs builds the erosion curve.
+
+    \vartable
+        h       | height of a grain centre above the specimen top plane [m]
+        d       | grain diameter [m]
+        h_p     | protrusion thickness [m]
+        t_e     | erosion time of a channel, from erosionStart [s]
+    \endvartable
+
+    The cloud is replicated on every processor (demFluidCoupling), so the
+    monitor gives the same numbers in serial and in parallel. The height
+    series is held in memory from the (re)start of the run: a restarted run
+    analyses the series since its restart (give initialHeight and
+    erosionStart of the original run).
+
+    Table postProcessing/\<name\>/\<time\>/erosionMonitor.dat, one row at
+    the start time and one per execute (master only): time [s], the height
+    of each channel [m], the
+    drop of each channel [m], grains in the specimen region, specimen
+    grains that left it and their mass [kg], grains removed from the cloud
+    and their mass [kg], the applied shear stress [Pa] (if available).
+    The summary: erosionSummary.dat in the same folder, and the log.
+
+Usage
+    Example of function object specification:
+    \verbatim
+    erosionMonitor1
+    {
+        type            erosionMonitor;
+        libs            ("liberosionFunctionObjects.so");
+        cloud           demCloud;
+        centre          (1.3 0.025 0);
+        radius          0.005;
+        flowDirection   (1 0 0);
+        verticalDirection (0 0 1);
+        nWindows        3;
+        nTopGrains      5;
+        depth           0.01;
+        regionTop       0.002;
+        protrusion      0.001;
+        erosionStart    1;
+        cutoffFrequency 10;
+        shearStressFrom efaWallShearStress;
+        shearStressPatch specimen;
+        curveFile       "<case>/../erosionCurve.dat";
+    }
+    \endverbatim
+
+    Where the entries comprise:
+    \table
+        Property      | Description                        | Required | Default
+        type          | type name: erosionMonitor          | yes      |
+        cloud         | name of the demCloud               | no       | demCloud
+        centre        | centre of the specimen top [m]     | no       | (1.3 0.025 0)
+        radius        | specimen radius [m]                | no       | 0.005
+        flowDirection | flow direction (made normal to the vertical) | no | (1 0 0)
+        verticalDirection | out of the specimen into the flow | no    | (0 0 1)
+        nWindows      | number of channels along the flow  | no       | 3
+        nTopGrains    | k, highest grains averaged per window | no    | 5
+        depth         | specimen depth below its top [m]   | no       | 0.01
+        regionTop     | highest grain centre of the specimen region [m] | no | 0.002
+        protrusion    | protrusion thickness h_p [m]       | no       | 0.001
+        initialHeight | initial surface height of all channels [m] | no | filtered, at erosionStart
+        erosionStart  | start of erosion, e.g. the release of the grains [s] | no | start time
+        cutoffFrequency | low-pass cutoff [Hz], 0: none    | no       | 10
+        shearStressFrom | name of the efaWallShearStress function object | no |
+        shearStressPatch | its patch giving the applied stress | no   | specimen
+        curveFile     | (tau, zdot) file to append to (needs shearStressFrom) | no |
+        log           | write to standard output           | no       | yes
+    \endtable
+    and the writeFile entries (writePrecision, writeToFile, useUserTime).
+
+    The default cutoff, 10 Hz (filter sigma_t = 13 ms), smooths the steps
+    of single grains leaving a window and keeps erosion times of 0.1 s and
+    more (paper Fig. 3: seconds) to a few ms.
+
+See also
+    Foam::specimenSurface
+    Foam::erosionSummary
+    Foam::erosionSignalAnalysis
+    Foam::functionObjects::efaWallShearStress
+
+SourceFiles
+    erosionMonitor.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_erosionMonitor_H
+#define functionObjects_erosionMonitor_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "specimenSurface.H"
+#include "DynamicList.H"
+#include "Map.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class demCloud;
+
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class erosionMonitor Declaration
+\*---------------------------------------------------------------------------*/
+
+class erosionMonitor
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private Data
+
+        //- Name of the cloud
+        word cloudName_;
+
+        //- Specimen geometry and surface estimator
+        autoPtr<specimenSurface> surfacePtr_;
+
+        //- Channel names Ch1 ... ChN
+        wordList names_;
+
+        //- Protrusion thickness [m]
+        scalar protrusion_;
+
+        //- Given initial height [m]
+        bool initialHeightGiven_;
+        scalar initialHeightValue_;
+
+        //- Start of erosion [s] (given, or the first execute)
+        bool erosionStartGiven_;
+        scalar erosionStart_;
+
+        //- Low-pass cutoff [Hz]
+        scalar cutoffFrequency_;
+
+        //- Source of the applied shear stress
+        word shearStressFrom_;
+        word shearStressPatch_;
+
+        //- Erosion-curve file
+        fileName curveFile_;
+
+        // State
+
+            //- Initial heights per channel [m] (set at the first execute)
+            scalarList initialHeights_;
+
+            //- Specimen grains at the first execute: origId -> mass [kg]
+            Map<scalar> specimenGrains_;
+            scalar specimenMass_;
+
+            //- Sample times [s] and heights [m] per channel
+            DynamicList<scalar> times_;
+            List<DynamicList<scalar>> heights_;
+
+            //- Applied shear stress samples: times [s], values [Pa]
+            DynamicList<scalar> tauTimes_;
+            DynamicList<scalar> tau_;
+
+            //- Last sample: grains in the region, specimen grains that
+            //  left it and their mass, cloud removals and their mass
+            label nInRegion_;
+            label nLeft_;
+            scalar massLeft_;
+            label nRemoved_;
+            scalar removedMass_;
+
+            //- Has the summary been written?
+            bool summarised_;
+
+
+    // Private Member Functions
+
+        //- The cloud (FatalError if absent)
+        const demCloud& cloud() const;
+
+        //- Sample the cloud: heights, eroded grains, shear stress; a table
+        //  row
+        void sample();
+
+        //- Write the summary and append to the curve file (once)
+        void summarise();
+
+        //- No copy construct
+        erosionMonitor(const erosionMonitor&) = delete;
+
+        //- No copy assignment
+        void operator=(const erosionMonitor&) = delete;
+
+
+protected:
+
+    // Protected Member Functions
+
+        //- File header information
+        virtual void writeFileHeader(Ostream& os) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("erosionMonitor");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        erosionMonitor
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor: writes the summary if the run stopped before end()
+    virtual ~erosionMonitor();
+
+
+    // Member Functions
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Sample the surface heights and the eroded grains
+        virtual bool execute();
+
+        //- Report; the summary at the end time
+        virtual bool write();
+
+        //- The summary at the end of the run
+        virtual bool end();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

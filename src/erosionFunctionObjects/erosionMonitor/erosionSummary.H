@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::erosionSummary
+
+Group
+    grpErosionFunctionObjects
+
+Description
+    The end-of-run reading of the erosion monitor's surface-height series
+    (paper Sec. 3.1), through erosionSignalAnalysis:
+
+    1. the samples at or after the start of erosion t_0 (the release of the
+       grains) are kept and resampled by linear interpolation onto as many
+       evenly spaced times over the same interval (the analysis needs even
+       spacing; a run with a fixed time step is unchanged by this);
+    2. per channel i the crossing is picked where the low-pass filtered
+       height has dropped by h_p below the initial height h_0,i (the height
+       at the first execute of the monitor, or given): the analysis
+       measures the drop from its filtered first sample H_i, so it is run
+       with the protrusion h_p - (h_0,i - H_i) per channel. A channel whose
+       height is already h_p below h_0,i at t_0 eroded at t_0. With no
+       initial heights given, h_0,i = H_i (as erosionSignalAnalysis: the
+       filtered height at the start of erosion);
+    3. erosion time per channel from t_0 (erosionStart), "no erosion"
+       with the lower bound (from t_0 to the last sample) otherwise, and
+       \f[
+           \dot z = \frac{h_p}{\overline{t_e}} \quad [mm/h]
+       \f]
+       over the channels that eroded; with none, the upper bound
+       h_p/duration.
+
+    Fewer than 2 samples after t_0: no analysis (valid() is false).
+
+SourceFiles
+    erosionSummary.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef erosionSummary_H
+#define erosionSummary_H
+
+#include "scalarList.H"
+#include "wordList.H"
+#include "boolList.H"
+#include "word.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class Ostream;
+
+/*---------------------------------------------------------------------------*\
+                        Class erosionSummary Declaration
+\*---------------------------------------------------------------------------*/
+
+class erosionSummary
+{
+    // Private Data
+
+        //- Channel names
+        wordList names_;
+
+        //- Protrusion thickness [m]
+        scalar protrusion_;
+
+        //- Start of erosion: the origin of the erosion times [s]
+        scalar erosionStart_;
+
+        //- First and last sample analysed [s]
+        scalar startTime_;
+        scalar endTime_;
+
+        //- Number of samples analysed
+        label nSamples_;
+
+        //- Per channel: eroded, and erosion time from startTime_ [s]
+        boolList eroded_;
+        scalarList erosionTime_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the sample times [s] (increasing), per-channel
+        //  heights [m], initial heights [m] (or empty: the filtered
+        //  heights at the start), the start of erosion [s], the
+        //  cutoff frequency [Hz] and the protrusion [m]
+        erosionSummary
+        (
+            const UList<scalar>& times,
+            const UList<scalarList>& heights,
+            const UList<scalar>& initialHeights,
+            const scalar erosionStart,
+            const scalar cutoffFrequency,
+            const scalar protrusion,
+            const wordList& names
+        );
+
+
+    // Member Functions
+
+        //- Resample (t, y) by linear interpolation onto the times tNew
+        static scalarList resample
+        (
+            const UList<scalar>& t,
+            const UList<scalar>& y,
+            const UList<scalar>& tNew
+        );
+
+        //- Were there enough samples (2) to analyse?
+        bool valid() const
+        {
+            return nSamples_ >= 2;
+        }
+
+        //- Number of channels
+        label nChannels() const
+        {
+            return names_.size();
+        }
+
+        //- Channel names
+        const wordList& names() const
+        {
+            return names_;
+        }
+
+        //- Number of samples analysed
+        label nSamples() const
+        {
+            return nSamples_;
+        }
+
+        //- Duration from the start of erosion to the last sample [s]: the
+        //  lower bound of the erosion time of a channel that did not erode
+        scalar duration() const
+        {
+            return endTime_ - erosionStart_;
+        }
+
+        //- Did channel i erode?
+        bool eroded(const label i) const
+        {
+            return eroded_[i];
+        }
+
+        //- Erosion time of channel i from the start of erosion [s]
+        //  (the lower bound duration() if it did not erode)
+        scalar erosionTime(const label i) const
+        {
+            return erosionTime_[i];
+        }
+
+        //- Number of channels that eroded
+        label nEroded() const;
+
+        //- Mean erosion time of the channels that eroded [s] (0 if none)
+        scalar meanErosionTime() const;
+
+        //- Is the rate resolved: a channel eroded after the first sample?
+        bool rateResolved() const;
+
+        //- Erosion rate h_p/mean erosion time [mm/h] (fails if not
+        //  rateResolved())
+        scalar erosionRate() const;
+
+        //- Lower bound of the rate when every eroded channel had eroded by
+        //  the first sample: h_p/sample spacing [mm/h]
+        scalar erosionRateLowerBound() const;
+
+        //- Upper bound of the rate with no channel eroded: h_p/duration
+        //  [mm/h]
+        scalar erosionRateUpperBound() const;
+
+        //- Write as keyword-value lines
+        void write(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,293 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Description
+    erosionSummary, the erosion monitor's end-of-run reading, on synthetic
+    surface-height series with known erosion times: grains frozen for 1 s
+    (flat), then a surface dropping at a constant speed (a ramp: a
+    symmetric filter leaves a straight line unchanged, and linear
+    interpolation reproduces it, so t_e = h_p/speed exactly away from the
+    kink at the release), a channel that never erodes, deposition raising
+    a channel (paper Fig. 3c), uneven sample times (resampled), a given
+    initial height, a channel eroded before the first sample, noise, and
+    too short a series.
+
+    Filter: cutoff 10 Hz, sigma_t = 13 ms; the crossing of the ramps is at
+    least 0.5 s (38 sigma_t) from the kink, where the filter's effect is
+    below round-off.
+
+\*---------------------------------------------------------------------------*/
+
+#include "erosionSummary.H"
+#include "erosionSignalAnalysis.H"
+#include "error.H"
+
+#undef Log
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+const scalar hp = 1e-3;
+const scalar cutoff = 10;
+const scalar release = 1;
+const wordList names({"Ch1", "Ch2", "Ch3"});
+
+// Height of a surface at h0, frozen until the release, then dropping at
+// 'speed' [m/s] (negative: rising)
+scalar ramp(const scalar t, const scalar h0, const scalar speed)
+{
+    return t <= release ? h0 : h0 - speed*(t - release);
+}
+
+struct series
+{
+    scalarList t;
+    List<scalarList> h;
+};
+
+// 3 s sampled every dt: Ch1 drops at 1 mm/s (t_e = 1 s), Ch2 is flat
+// (never erodes), Ch3 rises at 0.2 mm/s (deposition)
+series threeChannels(const scalar dt, const scalar jitter = 0)
+{
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-jitter, jitter);
+    const label n = label(std::round(3/dt)) + 1;
+    series s;
+    s.t.setSize(n);
+    s.h.setSize(3, scalarList(n));
+    forAll(s.t, j)
+    {
+        s.t[j] = j*dt + (j > 0 && j < n - 1 ? u(gen)*dt : 0);
+        s.h[0][j] = ramp(s.t[j], 1e-3, 1e-3);
+        s.h[1][j] = ramp(s.t[j], 1e-3, 0);
+        s.h[2][j] = ramp(s.t[j], 1e-3, -0.2e-3);
+    }
+    return s;
+}
+
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+TEST(erosionSummary, rampFlatAndDeposition)
+{
+    const series s(threeChannels(1e-3));
+    const erosionSummary sum
+    (
+        s.t, s.h, scalarList(3, 1e-3), release, cutoff, hp, names
+    );
+
+    ASSERT_TRUE(sum.valid());
+    EXPECT_EQ(sum.nSamples(), 2001);            // t = 1 .. 3 s
+    EXPECT_NEAR(sum.duration(), 2, 1e-12);
+
+    // Ch1: h_p/speed = 1 s after the release; 1e-9 s: round-off of the
+    // transform and the interpolation of a straight line
+    EXPECT_TRUE(sum.eroded(0));
+    EXPECT_NEAR(sum.erosionTime(0), 1, 1e-9);
+
+    // Ch2 flat, Ch3 raised by deposition: no erosion, bound = duration
+    EXPECT_FALSE(sum.eroded(1));
+    EXPECT_FALSE(sum.eroded(2));
+    EXPECT_NEAR(sum.erosionTime(1), 2, 1e-12);
+    EXPECT_NEAR(sum.erosionTime(2), 2, 1e-12);
+
+    // Rate over the eroded channel only: 1 mm / 1 s = 3600 mm/h
+    EXPECT_EQ(sum.nEroded(), 1);
+    EXPECT_TRUE(sum.rateResolved());
+    EXPECT_NEAR(sum.erosionRate(), 3600, 3600*1e-9);
+}
+
+
+TEST(erosionSummary, meanOverErodedChannels)
+{
+    // Ch1 1 mm/s (1 s), Ch2 2 mm/s (0.5 s), Ch3 never: mean 0.75 s,
+    // rate 1 mm/0.75 s = 4800 mm/h (paper Sec. 3.1: non-eroding channels
+    // excluded)
+    series s(threeChannels(1e-3));
+    forAll(s.t, j)
+    {
+        s.h[1][j] = ramp(s.t[j], 1e-3, 2e-3);
+        s.h[2][j] = ramp(s.t[j], 1e-3, 0);
+    }
+    const erosionSummary sum
+    (
+        s.t, s.h, scalarList(3, 1e-3), release, cutoff, hp, names
+    );
+    EXPECT_EQ(sum.nEroded(), 2);
+    EXPECT_NEAR(sum.erosionTime(1), 0.5, 1e-9);
+    EXPECT_NEAR(sum.meanErosionTime(), 0.75, 1e-9);
+    EXPECT_NEAR(sum.erosionRate(), 4800, 4800*1e-9);
+}
+
+
+TEST(erosionSummary, unevenSamplesAreResampled)
+{
+    // Sample times jittered by up to 40 % of the step (an adjustable time
+    // step): the linear interpolation onto even times reproduces the
+    // straight line, so t_e is still 1 s. 1e-6 s: the resampled kink at
+    // the release moves by less than a step, 38 sigma_t from the crossing.
+    const series s(threeChannels(1e-3, 0.4));
+    const erosionSummary sum
+    (
+        s.t, s.h, scalarList(3, 1e-3), release, cutoff, hp, names
+    );
+    ASSERT_TRUE(sum.valid());
+    EXPECT_NEAR(sum.erosionTime(0), 1, 1e-6);
+    EXPECT_FALSE(sum.eroded(1));
+}
+
+
+TEST(erosionSummary, resampleIsLinearInterpolation)
+{
+    const scalarList t({0, 1, 3});
+    const scalarList y({0, 2, 0});
+    const scalarList r
+    (
+        erosionSummary::resample(t, y, scalarList({0, 0.5, 1, 2, 3}))
+    );
+    EXPECT_DOUBLE_EQ(r[0], 0);
+    EXPECT_DOUBLE_EQ(r[1], 1);
+    EXPECT_DOUBLE_EQ(r[2], 2);
+    EXPECT_DOUBLE_EQ(r[3], 1);
+    EXPECT_DOUBLE_EQ(r[4], 0);
+}
+
+
+TEST(erosionSummary, givenInitialHeight)
+{
+    // The initial height given 0.2 mm above the first sample of Ch1 (the
+    // surface had settled before the monitor started): the surface must
+    // drop 0.8 mm more, t_e = 0.8 s. Ch2 given 1.5 mm above its (flat)
+    // signal: eroded by the first sample, t_e = 0. Ch3 given as its
+    // first sample: flat, no erosion.
+    series s(threeChannels(1e-3));
+    forAll(s.t, j)
+    {
+        s.h[2][j] = ramp(s.t[j], 1e-3, 0);
+    }
+    const scalarList h0({1.2e-3, 2.5e-3, 1e-3});
+    const erosionSummary sum(s.t, s.h, h0, release, cutoff, hp, names);
+
+    EXPECT_TRUE(sum.eroded(0));
+    EXPECT_NEAR(sum.erosionTime(0), 0.8, 1e-9);
+    EXPECT_TRUE(sum.eroded(1));
+    EXPECT_EQ(sum.erosionTime(1), 0);
+    EXPECT_FALSE(sum.eroded(2));
+    EXPECT_NEAR(sum.meanErosionTime(), 0.4, 1e-9);
+    EXPECT_TRUE(sum.rateResolved());
+}
+
+
+TEST(erosionSummary, erodedBeforeTheFirstSampleOnly)
+{
+    // Only a channel eroded at the start: the rate is not resolved, only
+    // bounded below by h_p per sample spacing (1 mm/1 ms = 3.6e6 mm/h)
+    series s(threeChannels(1e-3));
+    forAll(s.t, j)
+    {
+        s.h[0][j] = ramp(s.t[j], 1e-3, 0);
+    }
+    const erosionSummary sum
+    (
+        s.t, s.h, scalarList({2.5e-3, 1e-3, 1e-3}), release, cutoff, hp,
+        names
+    );
+    EXPECT_EQ(sum.nEroded(), 1);
+    EXPECT_FALSE(sum.rateResolved());
+    EXPECT_THROW(sum.erosionRate(), Foam::error);
+    EXPECT_NEAR(sum.erosionRateLowerBound(), 3.6e6, 1);
+}
+
+
+TEST(erosionSummary, noErosionGivesBounds)
+{
+    series s(threeChannels(1e-3));
+    forAll(s.t, j)
+    {
+        s.h[0][j] = ramp(s.t[j], 1e-3, 0.4e-3);   // 0.8 mm in 2 s: short
+    }
+    const erosionSummary sum
+    (
+        s.t, s.h, scalarList(3, 1e-3), release, cutoff, hp, names
+    );
+    EXPECT_EQ(sum.nEroded(), 0);
+    EXPECT_FALSE(sum.rateResolved());
+    EXPECT_NEAR(sum.erosionTime(0), 2, 1e-12);
+    // h_p/duration = 1 mm/2 s = 1800 mm/h
+    EXPECT_NEAR(sum.erosionRateUpperBound(), 1800, 1e-9);
+}
+
+
+TEST(erosionSummary, noisyRamp)
+{
+    // Ch1 ramp at 1 mm/s plus white noise sigma = 0.05 mm every 1 ms. The
+    // Gaussian filter leaves a noise of sigma*sqrt(dt/(2 sqrt(pi)
+    // sigma_t)) = 0.05*0.146 = 0.0073 mm, i.e. 7.3 ms of crossing time at
+    // 1 mm/s; tolerance 4 sigma = 30 ms, for several seeds.
+    const scalar sigmaT = erosionSignalAnalysis::filterSigma(cutoff);
+    const scalar noise = 0.05e-3;
+    const scalar tol =
+        4*noise*std::sqrt(1e-3/(2*std::sqrt(M_PI)*sigmaT))/1e-3;
+    EXPECT_NEAR(tol, 0.029, 0.002);
+
+    for (const unsigned seed : {1u, 2u, 3u, 4u})
+    {
+        std::mt19937 gen(seed);
+        std::normal_distribution<double> n(0, noise);
+        series s(threeChannels(1e-3));
+        forAll(s.t, j)
+        {
+            s.h[0][j] += n(gen);
+        }
+        const erosionSummary sum
+        (
+            s.t, s.h, scalarList(3, 1e-3), 0, cutoff, hp, names
+        );
+        ASSERT_TRUE(sum.eroded(0));
+        // From t = 0: 1 s frozen + 1 s of ramp
+        EXPECT_NEAR(sum.erosionTime(0), 2, tol) << "seed " << seed;
+
+        // No initial height given: the filtered first sample, whose noise
+        // (the mirrored extension doubles the weight of the first half
+        // kernel: sigma_f*sqrt(2)) adds to the crossing's: 4 sigma of both
+        const erosionSummary sumF
+        (
+            s.t, s.h, scalarList(), 0, cutoff, hp, names
+        );
+        ASSERT_TRUE(sumF.eroded(0));
+        EXPECT_NEAR(sumF.erosionTime(0), 2, tol*std::sqrt(3.0))
+            << "seed " << seed;
+    }
+}
+
+
+TEST(erosionSummary, tooFewSamples)
+{
+    const series s(threeChannels(0.1));
+    const erosionSummary sum
+    (
+        s.t, s.h, scalarList(3, 1e-3), 2.95, cutoff, hp, names
+    );
+    EXPECT_FALSE(sum.valid());
+    EXPECT_LT(sum.nSamples(), 2);
+}
+
+
+// ************************************************************************* //
