@@ -15,7 +15,6 @@ License
 #include "fvc.H"
 #include "fvm.H"
 #include "fvMatrices.H"
-#include "interpolation.H"
 #include "Map.H"
 #include "mathematicalConstants.H"
 #include "MinMax.H"
@@ -98,72 +97,58 @@ void Foam::demFluidCoupling::exchangeMomentum(const bool frozen)
     const scalar deltaT = mesh_.time().deltaTValue();
     const UList<label>& origId = cloud_.origId();
 
-    // The cloud may have removed grains at the start of its evolve: carry
-    // the per-grain data of the last force update over by origId
-    if (forceOrigId_.size() != n)
+    // The forces of this step were evaluated, and the grains shared among
+    // the cells, at the start of the step: forceOrigId_, dragCoeff_,
+    // notExchangedForce_ and the shares are indexed as then. The cloud may
+    // have removed grains since (at the start of its evolve): find each
+    // grain's index at the start of the step by its origId.
+    Map<label> startIndex(2*forceOrigId_.size() + 1);
+    forAll(forceOrigId_, k)
     {
-        Map<label> oldIndex(2*forceOrigId_.size() + 1);
-        forAll(forceOrigId_, k)
-        {
-            oldIndex.insert(forceOrigId_[k], k);
-        }
-        vectorField notExchanged(n, Zero);
-        scalarField K(n, Zero);
-        for (label i = 0; i < n; ++i)
-        {
-            const auto iter = oldIndex.cfind(origId[i]);
-            if (iter.found())
-            {
-                notExchanged[i] = notExchangedForce_[iter()];
-                K[i] = dragCoeff_[iter()];
-            }
-        }
-        notExchangedForce_.transfer(notExchanged);
-        dragCoeff_.transfer(K);
-        forceOrigId_ = origId;
+        startIndex.insert(forceOrigId_[k], k);
     }
 
-    // The impulse of the exchanged forces on each grain over the step
-    vectorField exchanged(n);
-    if (frozen)
-    {
-        // The DEM did not run: the grains stood still
-        const UList<vector>& v = cloud_.velocity();
-        for (label i = 0; i < n; ++i)
-        {
-            exchanged[i] =
-                deltaT
-               *(
-                    dragCoeff_[i]*(cloud_.fluidVelocity()[i] - v[i])
-                  + cloud_.fluidForce()[i] - notExchangedForce_[i]
-                );
-        }
-    }
-    else
-    {
-        const vectorField& impulse = cloud_.fluidImpulse();
-        for (label i = 0; i < n; ++i)
-        {
-            exchanged[i] = impulse[i] - deltaT*notExchangedForce_[i];
-        }
-    }
-
-    // To the cells, with the shares of the void fraction model
     vectorField cellImpulse(mesh_.nCells(), Zero);
     scalarField cellDragCoeff(mesh_.nCells(), Zero);
     impulseToGrains_ = Zero;
+
     for (label i = 0; i < n; ++i)
     {
-        impulseToGrains_ += exchanged[i];
-        if (shareInMesh_[i] <= 0)
+        const auto iter = startIndex.cfind(origId[i]);
+        if (!iter.found())
         {
-            continue;
+            continue;       // added during the step: no fluid force yet
         }
-        for (label k = shareStart_[i]; k < shareStart_[i + 1]; ++k)
+        const label k = iter();
+
+        // The impulse of the exchanged forces on the grain over the step
+        vector exchanged;
+        if (frozen)
         {
-            const scalar w = shareFractions_[k]/shareInMesh_[i];
-            cellImpulse[shareCells_[k]] -= w*exchanged[i];
-            cellDragCoeff[shareCells_[k]] += w*dragCoeff_[i];
+            // The DEM did not run: the grains stood still
+            exchanged =
+                deltaT
+               *(
+                    dragCoeff_[k]
+                   *(cloud_.fluidVelocity()[i] - cloud_.velocity()[i])
+                  + cloud_.fluidForce()[i] - notExchangedForce_[k]
+                );
+        }
+        else
+        {
+            exchanged = cloud_.fluidImpulse()[i] - deltaT*notExchangedForce_[k];
+        }
+
+        impulseToGrains_ += exchanged;
+        if (shareInMesh_[k] <= 0)
+        {
+            continue;       // had no fluid force: exchanged is zero
+        }
+        for (label e = shareStart_[k]; e < shareStart_[k + 1]; ++e)
+        {
+            const scalar w = shareFractions_[e]/shareInMesh_[k];
+            cellImpulse[shareCells_[e]] -= w*exchanged;
+            cellDragCoeff[shareCells_[e]] += w*dragCoeff_[k];
         }
     }
 
@@ -187,6 +172,44 @@ void Foam::demFluidCoupling::exchangeMomentum(const bool frozen)
               - particleDragCoeff_.primitiveField()*U_.primitiveField()
             )
         );
+}
+
+
+Foam::vector Foam::demFluidCoupling::interstitialVelocity
+(
+    const surfaceScalarField& phi,
+    const label celli
+) const
+{
+    // Least-squares velocity of the cell's face fluxes,
+    //     U_s = (sum_f S_f S_f/|S_f|)^-1 . sum_f (S_f/|S_f|) phi_f,
+    // the formula of fvc::reconstruct, evaluated for this cell only. (On
+    // the O-grid around the specimen fvc::reconstruct(phi) of v1912 gave
+    // 2317 m/s for one component where this gives 0.004 m/s, with the
+    // other two components equal to round-off.)
+    symmTensor T(Zero);
+    vector b(Zero);
+    for (const label facei : mesh_.cells()[celli])
+    {
+        vector Sf;
+        scalar phif;
+        if (mesh_.isInternalFace(facei))
+        {
+            Sf = mesh_.Sf()[facei];
+            phif = phi[facei];
+        }
+        else
+        {
+            const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+            const label localFacei = facei - mesh_.boundaryMesh()[patchi].start();
+            Sf = mesh_.Sf().boundaryField()[patchi][localFacei];
+            phif = phi.boundaryField()[patchi][localFacei];
+        }
+        const scalar magSf = mag(Sf);
+        T += symm(sqr(Sf))/magSf;
+        b += Sf*phif/magSf;
+    }
+    return (inv(T) & b)/alpha_[celli];
 }
 
 
@@ -378,8 +401,10 @@ void Foam::demFluidCoupling::evolve()
     demTime_ = double(timer.elapsed());
     timer.update();
 
-    locateGrains();
+    // the exchange with the shares of the start of the step, then the new
+    // positions for alpha and the next forces
     exchangeMomentum(isFrozen);
+    locateGrains();
     updateVoidFraction();
 
     couplingTime_ = double(timer.elapsed());
@@ -393,7 +418,6 @@ void Foam::demFluidCoupling::updateGrainForces()
     clockValue timer(true);
 
     const label n = cloud_.size();
-    const UList<vector>& x = cloud_.position();
     const UList<vector>& v = cloud_.velocity();
     const UList<scalar>& d = cloud_.diameter();
 
@@ -411,31 +435,8 @@ void Foam::demFluidCoupling::updateGrainForces()
         )
     );
 
-    // The interstitial velocity the grains see: the superficial velocity
-    // reconstructed from the face fluxes, over alpha. It satisfies
-    // continuity cell by cell (alpha U = U_superficial), where the cell
-    // value of U does not at a jump of alpha: the pressure kink at the
-    // edge of a bed is smeared by the cell-centred gradient, and the edge
-    // cells' U is then 40 % low (tests/cases/ergunPackedBed).
     const surfaceScalarField& phi =
         mesh_.lookupObject<surfaceScalarField>("phi");
-    const volVectorField Ugrain
-    (
-        IOobject("Ugrain", mesh_.time().timeName(), mesh_),
-        fvc::reconstruct(phi)/alpha_,
-        U_.boundaryField().types()
-    );
-
-    const dictionary schemes
-    (
-        dict_.subOrEmptyDict("interpolationSchemes")
-    );
-    dictionary interpDict;
-    interpDict.add("Ugrain", schemes.getOrDefault<word>("U", "cellPoint"));
-    autoPtr<interpolation<vector>> interpU
-    (
-        interpolation<vector>::New(interpDict, Ugrain)
-    );
 
     vectorField Uf(n, Zero);
     scalarField K(n, Zero);
@@ -453,7 +454,7 @@ void Foam::demFluidCoupling::updateGrainForces()
         const fluidForceModel::grain grain{d[i], v[i]};
         const fluidForceModel::fluidAtGrain fluid
         {
-            interpU->interpolate(x[i], celli),
+            interstitialVelocity(phi, celli),
             alpha_[celli],
             gradP[celli],
             divTau[celli]

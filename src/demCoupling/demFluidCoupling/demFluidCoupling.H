@@ -42,8 +42,11 @@ Description
        diffusion step of length smoothingLength (conserves the solid
        volume).
 
-    After the fluid solve (updateGrainForces()): the fluid velocity
-    (interpolated), alpha, pressure gradient and stress divergence at every
+    After the fluid solve (updateGrainForces()): the fluid velocity of the
+    grain's cell (reconstructed from the face fluxes, see
+    interstitialVelocity(); cell values as CFDEMcoupling's 'interpolation
+    off': cellPoint interpolation extrapolated wildly for grains close to
+    the warped faces of the O-grid around the specimen), alpha, pressure gradient and stress divergence at every
     grain give, through the forceModels, the drag coefficient K_i, the
     explicit force and the fluid velocity that the DEM uses in the next
     step.
@@ -69,10 +72,6 @@ Usage
         forceModels         (diFeliceDrag pressureGradient viscousForce
                              archimedesBuoyancy);
         frozenUntil         1;          // [s], paper Sec. 4.2
-        interpolationSchemes
-        {
-            U               cellPoint;
-        }
     }
     \endverbatim
 
@@ -83,7 +82,6 @@ Usage
         smoothingLength   | diffusion smoothing length [m]     | no  | 0
         forceModels       | list of fluid force models         | yes |
         frozenUntil       | grains fixed until this time [s]   | no  | 0
-        interpolationSchemes | of U at the grains (cell, cellPoint) | no | U cellPoint
     \endtable
 
 SourceFiles
@@ -102,6 +100,7 @@ SourceFiles
 #include "voidFractionModel.H"
 #include "PtrList.H"
 #include "clockValue.H"
+#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -202,6 +201,19 @@ class demFluidCoupling
 
         //- alpha from the grains' volume
         void updateVoidFraction();
+
+        //- The interstitial fluid velocity a grain in cell celli sees: the
+        //  superficial velocity reconstructed from the cell's face fluxes,
+        //  over alpha. It satisfies continuity cell by cell
+        //  (alpha U = U_superficial), where the cell value of U does not
+        //  at a jump of alpha: the pressure kink at the edge of a bed is
+        //  smeared by the cell-centred gradient, and the edge cells' U is
+        //  then 40 % low (tests/cases/ergunPackedBed).
+        vector interstitialVelocity
+        (
+            const surfaceScalarField& phi,
+            const label celli
+        ) const;
 
 
 public:
