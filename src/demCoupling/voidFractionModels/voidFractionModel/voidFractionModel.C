@@ -58,6 +58,12 @@ Foam::label Foam::voidFractionModel::findCellNear
             }
         }
     }
+    // Outside the bounding box (e.g. in the specimen tube below the
+    // channel) no cell can hold it: skip the tree search
+    if (!mesh_.bounds().contains(p))
+    {
+        return -1;
+    }
     return mesh_.findCell(p);
 }
 
