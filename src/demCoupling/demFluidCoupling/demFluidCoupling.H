@@ -28,7 +28,8 @@ Description
        DEM is skipped;
     -# the impulse I_i the drag-type forces gave each grain over the step
        goes to the fluid with the opposite sign, shared among the cells the
-       grain occupies as the void fraction model shares its volume, and
+       grain occupied at the start of the step (where its force was
+       evaluated) as the void fraction model shares its volume, and
        semi-implicitly as OpenFOAM's KinematicCloud does:
        \f[
            f_p = -\frac{\sum_i w_{ic} I_i}{\rho V_c \Delta t} + K_c U^n,
@@ -40,14 +41,14 @@ Description
     -# alpha = 1 - (solid volume)/V_c, bounded below by alphaMin (the count
        of clipped cells is logged), optionally smoothed by one implicit
        diffusion step of length smoothingLength (conserves the solid
-       volume).
+       volume; needs a solver 'alphaSmoothing' in system/fvSolution).
 
     After the fluid solve (updateGrainForces()): the fluid velocity of the
     grain's cell (reconstructed from the face fluxes, see
     interstitialVelocity(); cell values as CFDEMcoupling's 'interpolation
     off': cellPoint interpolation extrapolated wildly for grains close to
-    the warped faces of the O-grid around the specimen), alpha, pressure gradient and stress divergence at every
-    grain give, through the forceModels, the drag coefficient K_i, the
+    the warped faces of the O-grid around the specimen), alpha, pressure
+    gradient and stress divergence at every grain give, through the forceModels, the drag coefficient K_i, the
     explicit force and the fluid velocity that the DEM uses in the next
     step.
 
@@ -168,7 +169,7 @@ class demFluidCoupling
         scalarField shareInMesh_;
 
         //- The part of fluidForce that is not exchanged (model A), per
-        //  grain, and the origIds it was set for
+        //  grain as at the last force update, and the grains' origIds then
         vectorField notExchangedForce_;
         labelList forceOrigId_;
 
