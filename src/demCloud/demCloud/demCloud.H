@@ -20,7 +20,9 @@ Description
     storage, linked-cell contact search with a Verlet skin, velocity Verlet
     integration at a fixed DEM step, analytic and triangulated walls, the
     contact laws of micpCohesion, erosion bookkeeping, and OpenFOAM
-    Lagrangian I/O (lagrangian/demCloud).
+    Lagrangian I/O (lagrangian/demCloud: an OpenFOAM Cloud<passiveParticle>
+    in 'coordinates' geometry, as foamToVTK and ParaView read it, with the
+    per-grain fields and the exact restart data; see demCloudIO.C).
 
     Contact search: a uniform grid of cells of size d_max + skin over the
     particles' bounding box; the pair list holds every pair closer than
@@ -317,6 +319,21 @@ private:
 
         //- Read the cloud from the time folder; false if absent
         bool readCloud(const word& instance);
+
+        //- Write the v1706 'positions' file ('(x y z) celli') of the
+        //  given points into <instance>/lagrangian/<name>
+        void writePositions
+        (
+            const word& instance,
+            const UList<point>& points,
+            const labelUList& cells
+        ) const;
+
+        //- Write the cloud as an OpenFOAM Cloud<passiveParticle> (needs
+        //  the mesh): 'coordinates' (barycentric, celli tetFacei tetPti),
+        //  'positions' if particle::writeLagrangianPositions, the field
+        //  'inMesh' and uniform/lagrangian/<name>/cloudProperties
+        void writeOpenFOAMCloud(const word& instance) const;
 
         //- Read particles from the initialParticles table
         void readInitialParticles(const fileName& file);

@@ -10,18 +10,43 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Description
-    Cloud I/O. <time>/lagrangian/<name>/ holds, for every grain:
-    - positions: the v1706 'positions' format ('(x y z) celli'), which
-      foamToVTK and ParaView read (Cloud<passiveParticle> in positions
-      mode: there is no 'coordinates' file and no cloud properties file).
-      celli is the cell that contains the grain or, for a grain outside
-      the CFD mesh (the specimen tube below the channel bottom), the
-      nearest cell: foamToVTK then shows that grain on the mesh boundary
-      (its exact position is in demPosition; ParaView's own reader uses
-      the positions' coordinates as written). Without a mesh celli = -1.
-    - d, rho, U, omega, origId: for post-processing.
+    Cloud I/O. <time>/lagrangian/<name>/ holds, for every grain (in storage
+    order, all files of the same length):
+    - coordinates: the cloud as OpenFOAM v1912 writes a Cloud
+      (IOPosition, 'coordinates' geometry: '(a b c d) celli tetFacei
+      tetPti', barycentric in a tet of the cell, each line written by
+      particle::writeCoordinates), with
+      <time>/uniform/lagrangian/<name>/cloudProperties ('geometry
+      coordinates;'). This is what v1912's foamToVTK and paraFoam's reader
+      read (Cloud<passiveParticle>: without cloudProperties, or with
+      'geometry coordinates', it reads 'coordinates' and ignores
+      'positions'). A grain inside the mesh is in the tet that contains it;
+      a grain outside the CFD mesh (the specimen tube below the channel
+      bottom) is in the best tet of the nearest cell with coordinates
+      extrapolated beyond it (some negative), so that particle::position(),
+      what foamToVTK shows, is still the grain's position (to round-off).
+      Such a cloud is for post-processing: OpenFOAM particle tracking is
+      never run on it.
+    - positions: the v1706 format ('(x y z) celli'), written when
+      particle::writeLagrangianPositions (InfoSwitch, default 1), as
+      OpenFOAM does, for ParaView's built-in reader (which reads the
+      coordinates as written); celli is the cell that contains the grain
+      or, outside the mesh, the nearest cell.
+    - inMesh: 1 if the grain is inside this processor's mesh, 0 if not.
+    - d, rho, U, omega, origId: for post-processing (point fields in
+      foamToVTK) and the restart.
     - demPosition, demId, demMaterial, demFrozen, demForce, demTorque: the
       exact state for the restart.
+    Without a mesh (DEM-only, efaPrepareSpecimen -noMesh) there are no
+    tets: only positions (celli = -1) and the fields are written, no
+    coordinates, inMesh or cloudProperties (foamToVTK needs a mesh; a run
+    with the mesh from that time writes the full cloud at its next write).
+    In parallel the cloud is replicated: every processorN/<time> holds the
+    whole cloud, in that processor's cells (foamToVTK -parallel and
+    reconstructPar -lagrangian then give every grain once per processor;
+    inMesh = 1 on the processor whose subdomain holds it).
+    The restart reads only the fields (demPosition etc.), never the
+    coordinates or positions.
     <time>/uniform/<name>/ holds the contact history (pair ids, springs,
     bonds) and demCloudState (clock, counters, pistons). Everything is
     written with 17 significant digits, so a restart continues bitwise as
@@ -34,6 +59,11 @@ Description
 #include "polyMesh.H"
 #include "IOField.H"
 #include "OFstream.H"
+#include "passiveParticle.H"
+#include "polyMeshTetDecomposition.H"
+#include "cloud.H"
+#include "treeDataCell.H"
+#include "indexedOctree.H"
 
 // * * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -96,6 +126,43 @@ bool readField
     }
     Foam::IOField<Type> fld(io);
     values.transfer(fld);
+    return true;
+}
+
+
+//- Barycentric coordinates of x in the particle tet 'tet' of the mesh
+//  (vertices: cell centre, face triangle), as particle::position() uses
+//  them: x = (1 - b - c - d) centre + b base + c vertex1 + d vertex2.
+//  Valid (some negative) outside the tet. False for a degenerate tet.
+bool tetCoordinates
+(
+    const Foam::polyMesh& mesh,
+    const Foam::tetIndices& tet,
+    const Foam::point& x,
+    Foam::barycentric& y
+)
+{
+    using namespace Foam;
+    const triFace tri(tet.faceTriIs(mesh));
+    const pointField& pts = mesh.points();
+    const point& centre = mesh.cellCentres()[tet.cell()];
+    const vector e1(pts[tri[0]] - centre);
+    const vector e2(pts[tri[1]] - centre);
+    const vector e3(pts[tri[2]] - centre);
+    const vector c23(e2 ^ e3);
+    const vector c31(e3 ^ e1);
+    const vector c12(e1 ^ e2);
+    const scalar detM = e1 & c23;
+    const scalar scale = mag(e1)*mag(e2)*mag(e3);
+    if (!(mag(detM) > 1e-12*scale))
+    {
+        return false;
+    }
+    const vector r(x - centre);
+    const scalar b = (r & c23)/detM;
+    const scalar c = (r & c31)/detM;
+    const scalar d = (r & c12)/detM;
+    y = barycentric(1 - b - c - d, b, c, d);
     return true;
 }
 
@@ -294,6 +361,177 @@ bool Foam::demCloud::readCloud(const word& instance)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::demCloud::writePositions
+(
+    const word& instance,
+    const UList<point>& points,
+    const labelUList& cells
+) const
+{
+    const IOobject io
+    (
+        "positions",
+        instance,
+        "lagrangian"/name_,
+        time_,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    OFstream os(io.objectPath());
+    os.precision(17);
+    io.writeHeader(os, "Cloud<passiveParticle>");
+    os  << nl << points.size() << nl << token::BEGIN_LIST << nl;
+    forAll(points, i)
+    {
+        os  << points[i] << token::SPACE << cells[i] << nl;
+    }
+    os  << token::END_LIST << nl;
+    IOobject::writeEndDivider(os);
+}
+
+
+void Foam::demCloud::writeOpenFOAMCloud(const word& instance) const
+{
+    const polyMesh& mesh = *meshPtr_;
+    const fileName local("lagrangian"/name_);
+    const label n = size();
+
+    // Every grain, in storage order: a grain inside the mesh in the tet
+    // that contains it (all coordinates >= 0), a grain outside the mesh
+    // (the specimen tube below the channel) in the best tet of the nearest
+    // cell with coordinates extrapolated beyond the tet (some < 0), so
+    // that particle::position() - what foamToVTK shows - is the grain's
+    // position in both cases
+    labelList cells(n, -1);
+    labelList inMesh(n, 0);
+    List<barycentric> coords(n, barycentric(1, 0, 0, 0));
+    List<tetIndices> tets(n);
+    label nOutside = 0;
+    scalar maxError = 0;
+    forAll(x_, i)
+    {
+        label celli = mesh.findCell(x_[i]);
+        if (celli >= 0)
+        {
+            inMesh[i] = 1;
+        }
+        else
+        {
+            ++nOutside;
+            celli = mesh.cellTree().findNearest(x_[i], sqr(GREAT)).index();
+            if (celli < 0)
+            {
+                celli = mesh.findNearestCell(x_[i]);
+            }
+        }
+        cells[i] = celli;
+
+        scalar bestMin = -GREAT;
+        for
+        (
+            const tetIndices& tet
+          : polyMeshTetDecomposition::cellTetIndices(mesh, celli)
+        )
+        {
+            barycentric y;
+            if (tetCoordinates(mesh, tet, x_[i], y) && cmptMin(y) > bestMin)
+            {
+                bestMin = cmptMin(y);
+                coords[i] = y;
+                tets[i] = tet;
+            }
+        }
+
+        const passiveParticle p
+        (
+            mesh, coords[i], tets[i].cell(), tets[i].face(), tets[i].tetPt()
+        );
+        maxError = max(maxError, mag(p.position() - x_[i]));
+    }
+
+    if (debug || maxError > 1e-9)
+    {
+        Pout<< "demCloud " << name_ << ": wrote " << n << " grains ("
+            << nOutside << " outside the mesh) in lagrangian/" << name_
+            << ", max position error " << maxError << " m" << endl;
+    }
+
+    {
+        const IOobject io
+        (
+            "coordinates",
+            instance,
+            local,
+            time_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        OFstream os(io.objectPath());
+        os.precision(17);
+        io.writeHeader(os, "Cloud<passiveParticle>");
+        os  << nl << n << nl << token::BEGIN_LIST << nl;
+        forAll(coords, i)
+        {
+            // OpenFOAM's own writer of the line
+            passiveParticle
+            (
+                mesh,
+                coords[i],
+                tets[i].cell(),
+                tets[i].face(),
+                tets[i].tetPt()
+            ).writeCoordinates(os);
+            os  << nl;
+        }
+        os  << token::END_LIST << nl;
+        IOobject::writeEndDivider(os);
+    }
+
+    if (particle::writeLagrangianPositions)
+    {
+        writePositions(instance, x_, cells);
+    }
+
+    writeField<label>(time_, instance, local, "inMesh", inMesh);
+
+    // uniform/lagrangian/<name>/cloudProperties, as
+    // Cloud::writeCloudUniformProperties (this processor's entry)
+    {
+        IOdictionary props
+        (
+            IOobject
+            (
+                "cloudProperties",
+                instance,
+                "uniform"/cloud::prefix/name_,
+                time_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        props.add
+        (
+            "geometry",
+            cloud::geometryTypeNames[cloud::geometryType::COORDINATES]
+        );
+        dictionary procDict;
+        procDict.add("particleCount", n);
+        props.add
+        (
+            word("processor" + Foam::name(Pstream::myProcNo())), procDict
+        );
+        mkDir(props.objectPath().path());
+        OFstream os(props.objectPath());
+        props.writeHeader(os);
+        props.dictionary::write(os, false);
+        IOobject::writeEndDivider(os);
+    }
+}
+
+
 void Foam::demCloud::write(const word& inst) const
 {
     const word instance(inst.empty() ? time_.timeName() : inst);
@@ -307,38 +545,16 @@ void Foam::demCloud::write(const word& inst) const
     mkDir(time_.path()/instance/local);
     mkDir(time_.path()/instance/uniformLocal);
 
-    // positions, v1706 format
+    // The OpenFOAM cloud: coordinates (and positions), as Cloud::write
+    if (meshPtr_)
     {
-        IOobject io
-        (
-            "positions",
-            instance,
-            local,
-            time_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        OFstream os(io.objectPath());
-        os.precision(17);
-        // The header names the class foamToVTK's reader expects
-        io.writeHeader(os, "Cloud<passiveParticle>");
-        os  << nl << n << nl << token::BEGIN_LIST << nl;
-        forAll(x_, i)
-        {
-            label celli = -1;
-            if (meshPtr_)
-            {
-                celli = meshPtr_->findCell(x_[i]);
-                if (celli < 0)
-                {
-                    celli = meshPtr_->findNearestCell(x_[i]);
-                }
-            }
-            os  << x_[i] << token::SPACE << celli << nl;
-        }
-        os  << token::END_LIST << nl;
-        IOobject::writeEndDivider(os);
+        writeOpenFOAMCloud(instance);
+    }
+    else
+    {
+        // Without a mesh: positions with celli = -1 (no barycentric
+        // coordinates without tets; foamToVTK needs a mesh anyway)
+        writePositions(instance, x_, labelList(n, -1));
     }
 
     List<label> frozenFlags(n);
