@@ -55,6 +55,12 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "IFstream.H"
+#include "Pstream.H"
+#include "UIndirectList.H"
+#include "ListOps.H"
+#include "ListListOps.H"
+#include "OSspecific.H"
 #include "Time.H"
 #include "polyMesh.H"
 #include "IOField.H"
@@ -107,7 +113,8 @@ bool readField
     const Foam::word& instance,
     const Foam::fileName& local,
     const Foam::word& name,
-    Foam::List<Type>& values
+    Foam::List<Type>& values,
+    const bool global = false
 )
 {
     Foam::IOobject io
@@ -120,6 +127,23 @@ bool readField
         Foam::IOobject::NO_WRITE,
         false
     );
+    if (global && Foam::Pstream::parRun())
+    {
+        // The file of the undecomposed case, header then list
+        // (typeHeaderOk ignores the global flag of an IOField in v1912)
+        const Foam::fileName file(runTime.globalPath()/instance/local/name);
+        if (!Foam::isFile(file))
+        {
+            return false;
+        }
+        Foam::IFstream is(file);
+        if (!io.readHeader(is))
+        {
+            return false;
+        }
+        is >> values;
+        return true;
+    }
     if (!io.typeHeaderOk<Foam::IOField<Type>>(true))
     {
         return false;
@@ -127,6 +151,32 @@ bool readField
     Foam::IOField<Type> fld(io);
     values.transfer(fld);
     return true;
+}
+
+
+//- All processors' lists, concatenated in processor order, on every
+//  processor
+template<class Type>
+void gatherAll(Foam::List<Type>& values)
+{
+    Foam::List<Foam::List<Type>> all(Foam::Pstream::nProcs());
+    all[Foam::Pstream::myProcNo()] = values;
+    Foam::Pstream::gatherList(all);
+    Foam::Pstream::scatterList(all);
+    values = Foam::ListListOps::combine<Foam::List<Type>>
+    (
+        all,
+        Foam::accessOp<Foam::List<Type>>()
+    );
+}
+
+
+//- Reorder values by order
+template<class Type>
+void reorderBy(const Foam::labelList& order, Foam::List<Type>& values)
+{
+    Foam::List<Type> sorted(Foam::UIndirectList<Type>(values, order));
+    values.transfer(sorted);
 }
 
 
@@ -176,32 +226,87 @@ bool Foam::demCloud::readCloud(const word& instance)
     const fileName local("lagrangian"/name_);
     const fileName uniformLocal("uniform"/name_);
 
+    // Which cloud to read. In a parallel run the processors' folders hold
+    // either identical copies (written by a parallel run: the cloud is
+    // replicated), or the disjoint parts that decomposePar made of a
+    // serial cloud, or nothing (a cloud decomposePar could not split):
+    // read the copy, gather the parts (in id order, the storage order), or
+    // read the undecomposed case's cloud.
     List<label> ids;
-    if (!readField(time_, instance, local, "demId", ids))
+    bool found = readField(time_, instance, local, "demId", ids);
+    bool global = false;
+    bool gatherParts = false;
+    if (Pstream::parRun())
+    {
+        if (!returnReduce(found, orOp<bool>()))
+        {
+            global = true;
+            found = readField(time_, instance, local, "demId", ids, true);
+        }
+        else
+        {
+            List<label> masterIds(ids);
+            Pstream::scatter(masterIds);
+            gatherParts = !returnReduce(found && ids == masterIds, andOp<bool>());
+        }
+    }
+    if (!found && !gatherParts)
     {
         return false;
     }
     List<label> origIds, mats, frozenFlags;
     List<scalar> ds, rhos;
     List<vector> xs, vs, ws, fs, ts;
-    const bool ok =
-        readField(time_, instance, local, "origId", origIds)
-     && readField(time_, instance, local, "demMaterial", mats)
-     && readField(time_, instance, local, "demFrozen", frozenFlags)
-     && readField(time_, instance, local, "d", ds)
-     && readField(time_, instance, local, "rho", rhos)
-     && readField(time_, instance, local, "demPosition", xs)
-     && readField(time_, instance, local, "U", vs)
-     && readField(time_, instance, local, "omega", ws)
-     && readField(time_, instance, local, "demForce", fs)
-     && readField(time_, instance, local, "demTorque", ts);
-    if (!ok)
+    if (found)
     {
-        FatalErrorInFunction
-            << "Incomplete cloud " << name_ << " in time " << instance
-            << ": demId present but some of origId demMaterial demFrozen d "
-            << "rho demPosition U omega demForce demTorque missing"
-            << exit(FatalError);
+        const bool ok =
+            readField(time_, instance, local, "origId", origIds, global)
+         && readField(time_, instance, local, "demMaterial", mats, global)
+         && readField(time_, instance, local, "demFrozen", frozenFlags, global)
+         && readField(time_, instance, local, "d", ds, global)
+         && readField(time_, instance, local, "rho", rhos, global)
+         && readField(time_, instance, local, "demPosition", xs, global)
+         && readField(time_, instance, local, "U", vs, global)
+         && readField(time_, instance, local, "omega", ws, global)
+         && readField(time_, instance, local, "demForce", fs, global)
+         && readField(time_, instance, local, "demTorque", ts, global);
+        if (!ok)
+        {
+            FatalErrorInFunction
+                << "Incomplete cloud " << name_ << " in time " << instance
+                << ": demId present but some of origId demMaterial demFrozen"
+                << " d rho demPosition U omega demForce demTorque missing"
+                << exit(FatalError);
+        }
+    }
+    if (gatherParts)
+    {
+        gatherAll(ids);
+        gatherAll(origIds);
+        gatherAll(mats);
+        gatherAll(frozenFlags);
+        gatherAll(ds);
+        gatherAll(rhos);
+        gatherAll(xs);
+        gatherAll(vs);
+        gatherAll(ws);
+        gatherAll(fs);
+        gatherAll(ts);
+        labelList order;
+        sortedOrder(ids, order);
+        reorderBy(order, ids);
+        reorderBy(order, origIds);
+        reorderBy(order, mats);
+        reorderBy(order, frozenFlags);
+        reorderBy(order, ds);
+        reorderBy(order, rhos);
+        reorderBy(order, xs);
+        reorderBy(order, vs);
+        reorderBy(order, ws);
+        reorderBy(order, fs);
+        reorderBy(order, ts);
+        Info<< "demCloud " << name_ << ": gathered the " << ids.size()
+            << " grains decomposePar shared among the processors" << endl;
     }
 
     forAll(ids, i)

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demWalls.H"
+#include "Pstream.H"
 #include "contactMaterials.H"
 #include "polyMesh.H"
 
@@ -156,6 +157,12 @@ Foam::demWalls::demWalls
             );
             const pointField& pts = mesh.points();
 
+            // The triangles of this processor's part of the patches; in a
+            // parallel run every processor then takes all processors'
+            // triangles, in processor order, so that the replicated DEM
+            // sees the same walls everywhere
+            DynamicList<vector> corners;
+
             for (const word& patchName : patchNames)
             {
                 const label patchi = mesh.boundaryMesh().findPatchID(patchName);
@@ -181,12 +188,27 @@ Foam::demWalls::demWalls
                     // normal is two-sided, so the orientation is irrelevant
                     for (label k = 1; k + 1 < f.size(); ++k)
                     {
-                        e.type = elementType::triangle;
-                        e.p0 = pts[f[0]];
-                        e.p1 = pts[f[k]];
-                        e.p2 = pts[f[k + 1]];
-                        elements_.append(e);
+                        corners.append(pts[f[0]]);
+                        corners.append(pts[f[k]]);
+                        corners.append(pts[f[k + 1]]);
                     }
+                }
+            }
+
+            List<pointField> allCorners(Pstream::nProcs());
+            allCorners[Pstream::myProcNo()] = corners;
+            Pstream::gatherList(allCorners);
+            Pstream::scatterList(allCorners);
+
+            e.type = elementType::triangle;
+            for (const pointField& procCorners : allCorners)
+            {
+                for (label k = 0; k + 2 < procCorners.size(); k += 3)
+                {
+                    e.p0 = procCorners[k];
+                    e.p1 = procCorners[k + 1];
+                    e.p2 = procCorners[k + 2];
+                    elements_.append(e);
                 }
             }
         }
