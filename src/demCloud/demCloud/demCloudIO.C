@@ -680,13 +680,22 @@ void Foam::demCloud::write(const word& inst) const
     writeField<vector>(time_, instance, local, "demForce", f_);
     writeField<vector>(time_, instance, local, "demTorque", torque_);
 
-    // Contact history with a non-default state
+    // Contact history with a non-default state, of the grain pairs and of
+    // the grain-wall pairs: the files are named <prefix>Shear, ... and
+    // the pairs listed as (id of i, partner) in idsName
+    auto writeHistory = [&]
+    (
+        const auto& entries,
+        const auto& partner,
+        const word& idsName,
+        const word& prefix
+    )
     {
         DynamicList<label> ids;
         DynamicList<vector> shear, rolling;
         DynamicList<scalar> chi;
         DynamicList<label> bonds;
-        for (const pairEntry& p : pairs_)
+        for (const auto& p : entries)
         {
             const contactHistory& h = p.history;
             if
@@ -699,51 +708,36 @@ void Foam::demCloud::write(const word& inst) const
                 continue;
             }
             ids.append(id_[p.i]);
-            ids.append(id_[p.j]);
+            ids.append(partner(p));
             shear.append(h.shearDisplacement);
             rolling.append(h.rollingTorque);
             chi.append(h.bondCohesionEnergyDensity);
             bonds.append(label(h.bond));
         }
-        writeField<label>(time_, instance, uniformLocal, "contactPairs", ids);
-        writeField<vector>(time_, instance, uniformLocal, "contactShear", shear);
+        writeField<label>(time_, instance, uniformLocal, idsName, ids);
+        writeField<vector>(time_, instance, uniformLocal, prefix + "Shear", shear);
         writeField<vector>
         (
-            time_, instance, uniformLocal, "contactRolling", rolling
+            time_, instance, uniformLocal, prefix + "Rolling", rolling
         );
-        writeField<scalar>(time_, instance, uniformLocal, "contactBondChi", chi);
-        writeField<label>(time_, instance, uniformLocal, "contactBond", bonds);
-    }
-    {
-        DynamicList<label> ids;
-        DynamicList<vector> shear, rolling;
-        DynamicList<scalar> chi;
-        DynamicList<label> bonds;
-        for (const wallEntry& p : wallPairs_)
-        {
-            const contactHistory& h = p.history;
-            if
-            (
-                h.shearDisplacement == vector::zero
-             && h.rollingTorque == vector::zero
-             && h.bond == contactHistory::bondState::none
-            )
-            {
-                continue;
-            }
-            ids.append(id_[p.i]);
-            ids.append(p.w);
-            shear.append(h.shearDisplacement);
-            rolling.append(h.rollingTorque);
-            chi.append(h.bondCohesionEnergyDensity);
-            bonds.append(label(h.bond));
-        }
-        writeField<label>(time_, instance, uniformLocal, "wallContacts", ids);
-        writeField<vector>(time_, instance, uniformLocal, "wallShear", shear);
-        writeField<vector>(time_, instance, uniformLocal, "wallRolling", rolling);
-        writeField<scalar>(time_, instance, uniformLocal, "wallBondChi", chi);
-        writeField<label>(time_, instance, uniformLocal, "wallBond", bonds);
-    }
+        writeField<scalar>(time_, instance, uniformLocal, prefix + "BondChi", chi);
+        writeField<label>(time_, instance, uniformLocal, prefix + "Bond", bonds);
+    };
+
+    writeHistory
+    (
+        pairs_,
+        [&](const pairEntry& p) { return id_[p.j]; },
+        "contactPairs",
+        "contact"
+    );
+    writeHistory
+    (
+        wallPairs_,
+        [](const wallEntry& p) { return p.w; },
+        "wallContacts",
+        "wall"
+    );
 
     // Clock, counters and walls
     {
