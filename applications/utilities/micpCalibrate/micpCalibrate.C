@@ -21,7 +21,10 @@ Description
     thickness, bond radius and area, tensile strength, maximum tensile
     force, and the cohesion energy density chi whose SJKR force at the
     resting equilibrium of two grains (Hertz = SJKR) equals that force;
-    with the paper's chi = 9500 J/m^3 at 1.7 um overlap for comparison.
+    with the paper's chi = 9500 J/m^3 at 1.7 um overlap for comparison,
+    and the 'paperOverlap' reading of the paper: the force its SJKR applied
+    at that overlap (its Fig. 4 chi for this CC times the lens area at
+    1.7 um) and the chi that gives this force at our Hertz equilibrium.
     Printed as OpenFOAM 'keyword value;' lines in SI units.
 
     -table: the paper's Fig. 4 correlation, chi against the SJKR normal
@@ -118,6 +121,22 @@ int main(int argc, char *argv[])
     const scalar paperOverlap = 1.7e-6;
     const scalar paperArea = micpCementation::sjkrArea(RI, RJ, paperOverlap);
 
+    // What the paper's simulation applied: its Fig. 4 maps the maximum
+    // tensile force to chi in proportion (0.49 mN <-> 9500 J/m^3, Sec. 4.1),
+    // and its SJKR pulls with chi times the lens area at its contacts'
+    // overlap (1.7 um), i.e. 25x less than 0.49 mN. The bond force of this
+    // reading scales with CC like F; its chi here is the one whose SJKR
+    // force at the Hertz equilibrium of our grains equals it, so the
+    // cohesion does not depend on the (unknown) Young's modulus of the paper
+    const scalar paperMaxTensileForce = 0.49e-3;
+    const scalar paperChiForCC = paperChi*F/paperMaxTensileForce;
+    const scalar paperOverlapForce = paperChiForCC*paperArea;
+    const scalar paperOverlapChi =
+        micpCementation::selfConsistentCohesionEnergyDensity
+        (
+            paperOverlapForce, Ystar, RI, RJ
+        );
+
     Info<< "calciteContent          " << cal.calciteContent() << ";" << nl
         << "precipitationPattern    "
         << micpCementation::precipitationPatternNames[cal.pattern()]
@@ -136,6 +155,12 @@ int main(int argc, char *argv[])
         << "paperSjkrAreaAtOverlap  " << paperArea << ";" << nl
         << "paperSjkrForceAtOverlap " << paperChi*paperArea << ";" << nl
         << "chiForMaxForceAtPaperOverlap " << F/paperArea << ";" << nl
+        << "// paper's chi for this CC (Fig. 4 proportion) at 1.7 um overlap"
+        << nl
+        << "paperChiForCalciteContent " << paperChiForCC << ";" << nl
+        << "paperOverlapForce       " << paperOverlapForce << ";" << nl
+        << "paperOverlapCohesionEnergyDensity " << paperOverlapChi << ";"
+        << nl
         << "youngsModulusForPaperOverlap "
         << 2*(1 - sqr(nu))*0.75*F
           /(std::sqrt(cal.effectiveRadius())*std::pow(paperOverlap, 1.5))

@@ -41,7 +41,9 @@ namespace
 
 //- Residuals of the erosion law and their Jacobian, in the parameters
 //  (tau_c, k, theta) and in the feasible variables q = (s, a, b) with
-//  tau_c = tauMax/(1 + exp(-s)), k = exp(a), theta = exp(b)
+//  tau_c = tauLow + (tauHigh - tauLow)/(1 + exp(-s)), k = exp(a),
+//  theta = exp(b): tau_c between the largest non-eroding stress below the
+//  eroding points and the smallest eroding stress
 struct erosionLawFunctor
 {
     typedef double Scalar;
@@ -56,20 +58,23 @@ struct erosionLawFunctor
 
     const Eigen::VectorXd& tau;
     const Eigen::VectorXd& rate;
-    const double tauMax;
+    const double tauLow;
+    const double tauHigh;
     const bool logResidual;
 
     erosionLawFunctor
     (
         const Eigen::VectorXd& tau,
         const Eigen::VectorXd& rate,
-        const double tauMax,
+        const double tauLow,
+        const double tauHigh,
         const bool logResidual
     )
     :
         tau(tau),
         rate(rate),
-        tauMax(tauMax),
+        tauLow(tauLow),
+        tauHigh(tauHigh),
         logResidual(logResidual)
     {}
 
@@ -88,7 +93,7 @@ struct erosionLawFunctor
     {
         return Eigen::Vector3d
         (
-            tauMax/(1.0 + std::exp(-q(0))),
+            tauLow + (tauHigh - tauLow)/(1.0 + std::exp(-q(0))),
             std::exp(q(1)),
             std::exp(q(2))
         );
@@ -141,7 +146,8 @@ struct erosionLawFunctor
         const Eigen::Vector3d p(parameters(q));
         jacobian(p, Jq);
         // chain rule dp/dq: diagonal
-        Jq.col(0) *= p(0)*(1.0 - p(0)/tauMax);
+        const double sigma = (p(0) - tauLow)/(tauHigh - tauLow);
+        Jq.col(0) *= (tauHigh - tauLow)*sigma*(1.0 - sigma);
         Jq.col(1) *= p(1);
         Jq.col(2) *= p(2);
         return 0;
@@ -249,17 +255,21 @@ void Foam::erosionCurveFit::fit()
     }
 
     const bool logResidual = (residual_ == residualType::log);
-    erosionLawFunctor functor(tauE, rateE, tauCUpper_, logResidual);
+    erosionLawFunctor functor
+    (
+        tauE, rateE, tauCLower_, tauCUpper_, logResidual
+    );
 
-    // Start: scan tau_c over (0, tau_min); k and theta from the linear
+    // Start: scan tau_c over (tau_low, tau_min); k and theta from the linear
     // least-squares fit of ln(rate) = ln(k) + theta ln(tau - tau_c)
     const int nScan = 50;
     double bestCost = std::numeric_limits<double>::max();
-    Eigen::Vector3d start(0.5*tauCUpper_, 1, 1);
+    Eigen::Vector3d start(0.5*(tauCLower_ + tauCUpper_), 1, 1);
     Eigen::VectorXd r(nEroding_);
     for (int j = 0; j < nScan; ++j)
     {
-        const double tauC = tauCUpper_*(j + 0.5)/nScan;
+        const double tauC =
+            tauCLower_ + (tauCUpper_ - tauCLower_)*(j + 0.5)/nScan;
         Eigen::MatrixXd A(nEroding_, 2);
         A.col(0).setOnes();
         A.col(1) = (tauE.array() - tauC).log().matrix();
@@ -280,7 +290,8 @@ void Foam::erosionCurveFit::fit()
     }
 
     Eigen::VectorXd q(3);
-    q(0) = -std::log(tauCUpper_/start(0) - 1.0);
+    q(0) =
+        -std::log((tauCUpper_ - tauCLower_)/(start(0) - tauCLower_) - 1.0);
     q(1) = std::log(start(1));
     q(2) = std::log(start(2));
 

@@ -34,9 +34,11 @@ Description
         scatter (rates spanning decades, errors proportional to the rate), or
       - linear: r_i = model_i - zdot_i [mm/h].
     The parameters are kept feasible by the change of variables
-    tau_c = tau_min/(1 + e^{-s}), k = e^a, theta = e^b: 0 < tau_c < tau_min,
-    the smallest eroding stress, k > 0, theta > 0. The start is the best
-    of a scan of tau_c over (0, tau_min) with k and theta from the linear
+    tau_c = tau_low + (tau_min - tau_low)/(1 + e^{-s}), k = e^a,
+    theta = e^b: tau_low < tau_c < tau_min, the smallest eroding stress,
+    where tau_low is the largest non-eroding stress below tau_min (0 if
+    none), k > 0, theta > 0. The start is the best of a scan of tau_c over
+    (tau_low, tau_min) with k and theta from the linear
     least-squares fit of ln zdot against ln(tau - tau_c).
 
     Standard errors from the Jacobian J = dr/d(tau_c, k, theta) at the

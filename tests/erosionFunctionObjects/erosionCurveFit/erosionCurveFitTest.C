@@ -206,6 +206,39 @@ TEST(erosionCurveFit, asManyPointsAsParameters)
 }
 
 
+TEST(erosionCurveFit, nonErodingPointBoundsTheFit)
+{
+    // A sweep of finite runs: the law (tau_c = 0.16 Pa) erodes at every
+    // stress above 0.16, but a run too short to see the slow erosion at
+    // 0.2 Pa reports zero. Without that point the four eroding points
+    // give back tau_c = 0.16 exactly (noise-free); with it, tau_c must
+    // respect the bound the data give, 0.2 Pa <= tau_c < 0.3 Pa, which
+    // the unconstrained optimum (0.16) violates, so the test fails if the
+    // bound is not applied.
+    const scalarList tauFree({0.3, 0.5, 0.8, 1.2});
+    scalarList rateFree(tauFree.size());
+    forAll(tauFree, i)
+    {
+        rateFree[i] = law(tauFree[i]);
+    }
+    const erosionCurveFit free(tauFree, rateFree);
+    ASSERT_TRUE(free.fitted()) << free.message();
+    EXPECT_NEAR(free.tauC(), tauC0, 1e-6);
+
+    const scalarList tau({0.2, 0.3, 0.5, 0.8, 1.2});
+    scalarList rate(tau.size());
+    forAll(tau, i)
+    {
+        rate[i] = i == 0 ? 0 : law(tau[i]);
+    }
+    const erosionCurveFit fit(tau, rate);
+    ASSERT_TRUE(fit.fitted()) << fit.message();
+    EXPECT_DOUBLE_EQ(fit.tauCLowerBound(), 0.2);
+    EXPECT_GE(fit.tauC(), 0.2);
+    EXPECT_LT(fit.tauC(), 0.3);
+}
+
+
 TEST(erosionCurveFit, briaudReadingFromData)
 {
     // Linear interpolation at 1 mm/h between (0.2, 0.5) and (0.3, 3):
