@@ -38,7 +38,11 @@ Description
         is switched on and the pack re-settled; the piston then raises
         the pack until the mean top surface (the mean over square
         columns of width D50 of the highest grain top) is 'protrusion'
-        above the tube top (repeated until within 'protrusionTolerance').
+        above the tube top (repeated until within 'protrusionTolerance');
+    (e) with cohesionModel cementedBond, the MICP treatment of the raised
+        specimen: every pair of grains touching now
+        is cemented with its own bond strength (cementedBond.H), and the
+        pack re-settled under the bonds' pull.
 
     Reported (and written to <case>/postProcessing/efaPrepareSpecimen/
     specimen.dat): the void ratio of the whole specimen (cylinder between
@@ -889,6 +893,18 @@ int main(int argc, char *argv[])
         << tSettle << " s" << endl;
     st = raise(cloud, measureCloud(cloud));
 
+    // MICP treatment of the raised specimen (cohesionModel cementedBond):
+    // the pairs touching now get their bonds, which pull the grains to
+    // their cemented equilibrium; let that settle before the test
+    const label nCemented = cloud.cement();
+    if (nCemented)
+    {
+        const scalar tBond = settle(cloud, settleSpeed, settleTime);
+        Info<< "efaPrepareSpecimen: cemented " << nCemented
+            << " contacts, settled in " << tBond << " s" << endl;
+        st = measureCloud(cloud);
+    }
+
     report("specimen", st);
     Info<< "    protrusion " << st.topMean << " m (target " << protrusion
         << "), highest grain top " << st.topMax << " m, target void ratio "
@@ -918,7 +934,8 @@ int main(int argc, char *argv[])
             << "d50 " << d50 << nl
             << "belowPiston " << st.nBelowPiston << nl
             << "outsideTube " << st.nOutside << nl
-            << "maxSpeed " << st.maxSpeed << nl;
+            << "maxSpeed " << st.maxSpeed << nl
+            << "cementedContacts " << nCemented << nl;
     }
 
     cloud.setTime(runTime.value());
