@@ -32,8 +32,8 @@ Description
     fit: the utility says so (fitted no;) and prints the bounds of tau_c
     the points give.
 
-    Input: whitespace-separated columns tau [Pa] and zdot [mm/h], one
-    point per line; lines starting with # or // and empty lines are
+    Input: whitespace-separated columns tau [Pa] and zdot [mm/h] (or more
+    columns, the rate taken from -rateColumn), one point per line; lines starting with # or // and empty lines are
     skipped; zdot = 0 is a test without erosion.
 
 Usage
@@ -44,6 +44,9 @@ Usage
         Threshold rate of Briaud's reading (default 1)
       - \par -residual \<log|linear\>
         Residual of the fit (default log: multiplicative scatter)
+      - \par -rateColumn \<N\>
+        Column of the rates (default 2; the erosion monitor writes its
+        descent rate in column 3)
       - \par -output \<name\>
         Output name (default: the input file name without extension,
         followed by "Fit")
@@ -89,7 +92,13 @@ const paperCurve paperCurves[] =
 
 
 //- Read the (tau, zdot) points of a table file
-void readPoints(const fileName& file, scalarList& tau, scalarList& rate)
+void readPoints
+(
+    const fileName& file,
+    const label rateColumn,
+    scalarList& tau,
+    scalarList& rate
+)
 {
     IFstream is(file);
     if (!is.good())
@@ -116,15 +125,22 @@ void readPoints(const fileName& file, scalarList& tau, scalarList& rate)
         }
 
         std::istringstream ls(line);
-        double a = 0, b = 0;
-        std::string rest;
-        if (!(ls >> a >> b) || (ls >> rest))
+        DynamicList<double> columns;
+        double v = 0;
+        while (ls >> v)
+        {
+            columns.append(v);
+        }
+        if (!ls.eof() || columns.size() < max(label(2), rateColumn))
         {
             FatalErrorInFunction
                 << file << " line " << lineNo
-                << ": expected two numbers, tau [Pa] and zdot [mm/h], not '"
+                << ": expected numbers, tau [Pa] in column 1 and zdot"
+                << " [mm/h] in column " << rateColumn << ", not '"
                 << line.c_str() << "'" << exit(FatalError);
         }
+        const double a = columns[0];
+        const double b = columns[rateColumn - 1];
         t.append(a);
         r.append(b);
     }
@@ -181,6 +197,13 @@ int main(int argc, char *argv[])
         "residual", "log|linear", "Residual of the fit (default log)"
     );
     argList::addOption("output", "name", "Output name (default <file>Fit)");
+    argList::addOption
+    (
+        "rateColumn",
+        "N",
+        "Column of the rates (default 2; 3: the erosion monitor's descent"
+        " rate)"
+    );
     argList::addBoolOption("paper", "Draw the paper's Table 2 curves");
     argList::addBoolOption("noPlot", "Do not run gnuplot");
 
@@ -199,7 +222,14 @@ int main(int argc, char *argv[])
     );
 
     scalarList tau, rate;
-    readPoints(file, tau, rate);
+    const label rateColumn = args.getOrDefault<label>("rateColumn", 2);
+    if (rateColumn < 2)
+    {
+        FatalErrorInFunction
+            << "-rateColumn " << rateColumn << ": the rates are in column 2"
+            << " or later (column 1 is tau)" << exit(FatalError);
+    }
+    readPoints(file, rateColumn, tau, rate);
 
     const erosionCurveFit fit(tau, rate, threshold, residual);
 

@@ -42,11 +42,22 @@ Description
       \f[
           \dot z = \frac{h_p}{\overline{t_e}} \quad [mm/h]
       \f]
-      over the channels that eroded (paper Sec. 3.1); the point
-      (tau, zdot), tau the mean applied shear stress over the analysed
-      interval, is appended to curveFile in efaErosionCurve's format
-      (zdot = 0 when no channel eroded, with the upper bound in a comment),
-      so that a sweep of runs builds the erosion curve.
+      over the channels that eroded (paper Sec. 3.1); and the descent rate
+      over all channels, for a run too short to erode 1 mm at the lower
+      stresses (the paper's simulations: 'the change in soil protrusion
+      depth', Sec. 5.1):
+      \f[
+          \dot z_d = \frac{1}{N} \sum_i \frac{\Delta h_i}{t_i}
+          \quad [mm/h]
+      \f]
+      with \f$\Delta h_i = h_p, t_i = t_e\f$ for a channel that eroded and
+      \f$\Delta h_i = \max(0, h_{0,i} - h_i), t_i\f$ = the duration for
+      one that did not (h_i its last height); the point
+      (tau, zdot, zdot_d), tau the mean applied shear stress over the
+      analysed interval, is appended to curveFile in efaErosionCurve's
+      format (zdot = 0 when no channel eroded, with the upper bound in a
+      comment; efaErosionCurve -rateColumn 3 fits zdot_d), so that a sweep
+      of runs builds the erosion curve.
 
     \vartable
         h       | height of a grain centre above the specimen top plane [m]
