@@ -42,6 +42,11 @@ void Foam::demFluidCoupling::locateGrains()
         centreCell_.setSize(n);
         centreCell_ = -1;
     }
+    if (shareHint_.size() != n)
+    {
+        shareHint_.setSize(n);
+        shareHint_ = -1;
+    }
 
     owner_.setSize(n);
     for (label i = 0; i < n; ++i)
@@ -67,7 +72,13 @@ void Foam::demFluidCoupling::locateGrains()
     for (label i = 0; i < n; ++i)
     {
         shareStart_[i] = shareCells_.size();
-        voidFraction_->cellShares(x[i], d[i], centreCell_[i], cells, fractions);
+        // the hints only speed the search up (every cell found is checked
+        // to hold the point)
+        voidFraction_->cellShares
+        (
+            x[i], d[i], centreCell_[i], shareHint_[i], cells, fractions
+        );
+        shareHint_[i] = cells.size() ? cells.first() : -1;
         shareCells_.append(cells);
         shareFractions_.append(fractions);
     }
@@ -310,6 +321,7 @@ Foam::demFluidCoupling::demFluidCoupling
     frozenUntil_(dict_.getOrDefault<scalar>("frozenUntil", 0)),
     nSubSteps_(0),
     centreCell_(),
+    shareHint_(),
     owner_(),
     shareStart_(),
     shareCells_(),

@@ -155,6 +155,11 @@ class demFluidCoupling
         //- Cell of each grain's centre on this processor (-1: not here)
         labelList centreCell_;
 
+        //- Per grain: a cell that held part of it at the last location
+        //  (-1: none), the search hint of a grain whose centre is outside
+        //  this processor's mesh
+        labelList shareHint_;
+
         //- Processor that evaluates each grain's fluid forces
         labelList owner_;
 

@@ -42,6 +42,7 @@ void Foam::centreVoidFraction::cellShares
     const point&,
     const scalar,
     const label centreCell,
+    const label,
     DynamicList<label>& cells,
     DynamicList<scalar>& fractions
 ) const

@@ -72,6 +72,7 @@ public:
             const point& x,
             const scalar d,
             const label centreCell,
+            const label hint,
             DynamicList<label>& cells,
             DynamicList<scalar>& fractions
         ) const;

@@ -83,6 +83,7 @@ void Foam::dividedVoidFraction::cellShares
     const point& x,
     const scalar d,
     const label centreCell,
+    const label searchHint,
     DynamicList<label>& cells,
     DynamicList<scalar>& fractions
 ) const
@@ -100,13 +101,19 @@ void Foam::dividedVoidFraction::cellShares
         return;
     }
 
+    // The sub-points lie within a grain diameter of each other: the cell of
+    // the last one found is the hint for the next (a grain whose centre is
+    // outside the mesh, e.g. just below the channel bottom, then costs one
+    // tree search, not one per sub-point)
+    label hint = centreCell >= 0 ? centreCell : searchHint;
     for (const vector& offset : unitOffsets_)
     {
-        const label celli = findCellNear(x + R*offset, centreCell);
+        const label celli = findCellNear(x + R*offset, hint);
         if (celli < 0)
         {
             continue;
         }
+        hint = celli;
 
         // Merge with a cell already listed (few entries: linear search)
         label k = cells.find(celli);

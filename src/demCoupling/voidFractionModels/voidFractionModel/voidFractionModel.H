@@ -113,12 +113,14 @@ public:
 
         //- The cells (of this processor) holding part of the grain of
         //  centre x and diameter d, and the volume fraction of the grain
-        //  in each; centreCell is the cell of x (-1 if not here)
+        //  in each; centreCell is the cell of x (-1 if not here), hint a
+        //  cell near the grain to start the searches from (-1: none)
         virtual void cellShares
         (
             const point& x,
             const scalar d,
             const label centreCell,
+            const label hint,
             DynamicList<label>& cells,
             DynamicList<scalar>& fractions
         ) const = 0;
