@@ -284,7 +284,11 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     shearStressFrom_(),
     shearStressPatch_("specimen"),
     curveFile_(),
+    stopWhenEroded_(false),
+    stopDelay_(0.2),
     initialHeights_(),
+    allErodedSince_(-1),
+    stopRequested_(false),
     specimenGrains_(),
     specimenMass_(0),
     times_(),
@@ -394,6 +398,15 @@ bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
         }
         curveFile_.clean();
     }
+
+    stopWhenEroded_ = dict.lookupOrDefault<bool>("stopWhenEroded", false);
+    stopDelay_ =
+        dict.getCheckOrDefault<scalar>
+        (
+            "stopDelay",
+            0.2,
+            [](const scalar x) { return x > 0; }
+        );
 
     const specimenSurface& s = surfacePtr_();
     Info<< type() << " " << name() << ":" << nl
@@ -528,6 +541,35 @@ void Foam::functionObjects::erosionMonitor::sample()
 bool Foam::functionObjects::erosionMonitor::execute()
 {
     sample();
+
+    if (!stopWhenEroded_ || stopRequested_ || times_.empty())
+    {
+        return true;
+    }
+    const scalar t = time_.value();
+    bool allEroded = !erosionStartGiven_ || t >= erosionStart_;
+    forAll(names_, i)
+    {
+        allEroded =
+            allEroded && initialHeights_[i] - heights_[i].last() >= protrusion_;
+    }
+    if (!allEroded)
+    {
+        allErodedSince_ = -1;
+    }
+    else if (allErodedSince_ < 0)
+    {
+        allErodedSince_ = t;
+    }
+    else if (t - allErodedSince_ >= stopDelay_ - 0.5*time_.deltaTValue())
+    {
+        Info<< type() << " " << name() << ": every channel has stayed "
+            << protrusion_ << " m below its initial height since t = "
+            << allErodedSince_ << " s: stopping the run (stopWhenEroded)"
+            << nl << endl;
+        const_cast<Time&>(time_).stopAt(Time::stopAtControls::saWriteNow);
+        stopRequested_ = true;
+    }
     return true;
 }
 

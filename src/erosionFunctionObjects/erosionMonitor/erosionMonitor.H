@@ -125,9 +125,19 @@ Usage
         shearStressFrom | name of the efaWallShearStress function object | no |
         shearStressPatch | its patch giving the applied stress | no   | specimen
         curveFile     | (tau, zdot) file to append to (needs shearStressFrom) | no |
+        stopWhenEroded | end the run (writing it) once every channel has dropped by h_p for stopDelay | no | false
+        stopDelay     | how long every channel must stay eroded [s] | no | 0.2
         log           | write to standard output           | no       | yes
     \endtable
     and the writeFile entries (writePrecision, writeToFile, useUserTime).
+
+    With stopWhenEroded the run ends early (Time stopAt writeNow, so the
+    state is written and the summary made) once the unfiltered surface of
+    every channel has stayed at least h_p below its initial height for
+    stopDelay: the protrusion is gone and the rest of the run would only
+    repeat the same erosion times. stopDelay must exceed the filter's
+    support (a few sigma_t) so that the filtered crossing is inside the
+    series.
 
     The default cutoff, 10 Hz (filter sigma_t = 13 ms), smooths the steps
     of single grains leaving a window and keeps erosion times of 0.1 s and
@@ -204,10 +214,19 @@ class erosionMonitor
         //- Erosion-curve file
         fileName curveFile_;
 
+        //- End the run once every channel has eroded for stopDelay_ [s]
+        bool stopWhenEroded_;
+        scalar stopDelay_;
+
         // State
 
             //- Initial heights per channel [m] (set at the first execute)
             scalarList initialHeights_;
+
+            //- Since when every channel has been eroded [s] (-1: not now),
+            //  and whether the stop has been requested
+            scalar allErodedSince_;
+            bool stopRequested_;
 
             //- Specimen grains at the first execute: origId -> mass [kg]
             Map<scalar> specimenGrains_;
