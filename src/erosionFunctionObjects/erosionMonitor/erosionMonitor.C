@@ -149,8 +149,8 @@ void Foam::functionObjects::erosionMonitor::summarise()
 
     if (Pstream::master() && writeToFile())
     {
-        autoPtr<OFstream> osPtr(createFile("erosionSummary"));
-        OFstream& os = osPtr();
+        mkDir(summaryDir_);
+        OFstream os(summaryDir_/"erosionSummary.dat");
         os.precision(writePrecision_);
         writeHeader(os, "EFA erosion summary (paper Sec. 3.1)");
         writeHeaderValue(os, "time [s]", time_.timeName());
@@ -289,6 +289,7 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     initialHeights_(),
     allErodedSince_(-1),
     stopRequested_(false),
+    summaryDir_(),
     specimenGrains_(),
     specimenMass_(0),
     times_(),
@@ -303,6 +304,10 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     summarised_(false)
 {
     read(dict);
+
+    // Where the summary goes, fixed now: a run that ends in the destructor
+    // (Time's, after the mesh is gone) cannot ask writeFile any more
+    summaryDir_ = baseFileDir()/prefix_/Time::timeName(startTime_);
 
     writeFileHeader(file());
 

@@ -228,6 +228,9 @@ class erosionMonitor
             scalar allErodedSince_;
             bool stopRequested_;
 
+            //- Directory of the summary file (set at construction)
+            fileName summaryDir_;
+
             //- Specimen grains at the first execute: origId -> mass [kg]
             Map<scalar> specimenGrains_;
             scalar specimenMass_;
