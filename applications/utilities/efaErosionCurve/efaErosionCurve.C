@@ -52,6 +52,9 @@ Usage
         followed by "Fit")
       - \par -paper
         Also draw the paper's Table 2 curves (CC0, CC2, CC4)
+      - \par -logScale
+        Logarithmic rate axis (from 1 mm/h; points without erosion are not
+        drawn)
       - \par -noPlot
         Do not run gnuplot (the .dat and .gp files are still written)
 
@@ -65,6 +68,7 @@ Usage
 
 #include <cstdlib>
 #include <sstream>
+#include <algorithm>
 
 using namespace Foam;
 
@@ -164,10 +168,26 @@ void writeCurve
     os  << "# " << title.c_str() << ": zdot = " << k << " ((tau - " << tauC
         << ")/1 Pa)^" << theta << nl
         << "# tau [Pa]\tzdot [mm/h]" << nl;
+    // Evenly spaced over [0, tauMax], and geometrically spaced just above
+    // tau_c, where the law rises steeply (visible on a log rate axis)
+    DynamicList<scalar> taus;
     const label n = 400;
     for (label i = 0; i <= n; ++i)
     {
-        const scalar tau = tauMax*i/n;
+        taus.append(tauMax*i/n);
+    }
+    if (tauC > 0 && tauC < tauMax)
+    {
+        const label nNear = 60;
+        const scalar span = tauMax - tauC;
+        for (label i = 0; i <= nNear; ++i)
+        {
+            taus.append(tauC + span*std::pow(10.0, -6.0 + 6.0*i/nNear));
+        }
+    }
+    std::sort(taus.begin(), taus.end());
+    for (const scalar tau : taus)
+    {
         os  << tau << '\t'
             << erosionCurveFit::rate(tau, tauC, k, theta) << nl;
     }
@@ -197,6 +217,12 @@ int main(int argc, char *argv[])
         "residual", "log|linear", "Residual of the fit (default log)"
     );
     argList::addOption("output", "name", "Output name (default <file>Fit)");
+    argList::addBoolOption
+    (
+        "logScale",
+        "Logarithmic rate axis (the experiment's rates beside simulated ones"
+        " tens of times larger)"
+    );
     argList::addOption
     (
         "rateColumn",
@@ -344,6 +370,7 @@ int main(int argc, char *argv[])
     Info<< "table               \"" << datFile.c_str() << "\";" << nl;
 
     // gnuplot script and plot
+    const bool logScale = args.found("logScale");
     const fileName gpFile(output + ".gp");
     const fileName pngFile(output + ".png");
     {
@@ -362,7 +389,8 @@ int main(int argc, char *argv[])
             << "set key left top Left reverse" << nl
             << "set grid" << nl
             << "set xrange [0:" << tauMax << "]" << nl
-            << "set yrange [0:*]" << nl
+            << (logScale ? "set logscale y\nset yrange [1:*]" : "set yrange [0:*]")
+            << nl
             << "plot '" << datFile.name().c_str()
             << "' index 0 using 1:2 with points pt 7 ps 1.5 lc rgb 'black'"
             << " title 'points'";
