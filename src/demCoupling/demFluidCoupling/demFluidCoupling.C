@@ -307,6 +307,8 @@ Foam::demFluidCoupling::demFluidCoupling
     dict_(cloud.dict().subDict("coupling")),
     voidFraction_(voidFractionModel::New(dict_, mesh)),
     forceModels_(),
+    dispersion_(turbulentDispersionModel::New(dict_)),
+    fluctuationRms_(0),
     alphaMin_
     (
         dict_.getCheckOrDefault<scalar>("alphaMin", 0.3, scalarMinMax(SMALL, 1))
@@ -383,6 +385,7 @@ Foam::demFluidCoupling::demFluidCoupling
         << nSubSteps_ << " DEM steps of " << demStep << " s per CFD step, "
         << "void fraction " << voidFraction_->type()
         << ", forces " << modelNames
+        << ", turbulent dispersion " << dispersion_->type()
         << ", frozen until " << frozenUntil_ << " s" << endl;
 
     locateGrains();
@@ -450,6 +453,21 @@ void Foam::demFluidCoupling::updateGrainForces()
     const surfaceScalarField& phi =
         mesh_.lookupObject<surfaceScalarField>("phi");
 
+    // The turbulence the grains are in, if a dispersion model needs it
+    const bool dispersion = dispersion_->active();
+    tmp<volScalarField> tk;
+    tmp<volScalarField> tepsilon;
+    if (dispersion)
+    {
+        tk = turbulence_.k();
+        tepsilon = turbulence_.epsilon();
+    }
+    const UList<label>& origId = cloud_.origId();
+    const UList<scalar>& m = cloud_.mass();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    scalar sumSqrFluctuation = 0;
+    label nOwned = 0;
+
     vectorField Uf(n, Zero);
     scalarField K(n, Zero);
     vectorField exchangedForce(n, Zero);
@@ -464,13 +482,37 @@ void Foam::demFluidCoupling::updateGrainForces()
         const label celli = centreCell_[i];
 
         const fluidForceModel::grain grain{d[i], v[i]};
-        const fluidForceModel::fluidAtGrain fluid
+        fluidForceModel::fluidAtGrain fluid
         {
             interstitialVelocity(phi, celli),
             alpha_[celli],
             gradP[celli],
             divTau[celli]
         };
+
+        if (dispersion)
+        {
+            // The grain's relaxation time m/K in the mean flow, for the
+            // time it takes to cross an eddy
+            scalar meanDragCoeff = 0;
+            vector unused(Zero);
+            for (const fluidForceModel& model : forceModels_)
+            {
+                model.add(grain, fluid, unused, meanDragCoeff);
+            }
+            const turbulentDispersionModel::grainInTurbulence turbulence
+            {
+                tk()[celli],
+                tepsilon()[celli],
+                mag(fluid.U - v[i]),
+                meanDragCoeff > 0 ? m[i]/meanDragCoeff : GREAT
+            };
+            const vector fluctuation =
+                dispersion_->fluctuation(origId[i], turbulence, deltaT);
+            fluid.U += fluctuation;
+            sumSqrFluctuation += magSqr(fluctuation);
+            ++nOwned;
+        }
 
         Uf[i] = fluid.U;
         for (const fluidForceModel& model : forceModels_)
@@ -485,6 +527,14 @@ void Foam::demFluidCoupling::updateGrainForces()
                 K[i]
             );
         }
+    }
+
+    if (dispersion)
+    {
+        dispersion_->synchronise(origId, owner_);
+        reduce(sumSqrFluctuation, sumOp<scalar>());
+        reduce(nOwned, sumOp<label>());
+        fluctuationRms_ = nOwned ? sqrt(sumSqrFluctuation/nOwned) : 0;
     }
 
     // Every processor runs the same DEM: sum the owners' values
@@ -522,7 +572,12 @@ void Foam::demFluidCoupling::report(Ostream& os, const scalar fluidTime) const
         << "coupling: alpha min " << gMin(alpha_.primitiveField())
         << ", clipped cells " << nClipped_
         << ", exchange impulse to grains " << impulseToGrains_
-        << " to fluid " << impulseToFluid_ << " N s" << nl
+        << " to fluid " << impulseToFluid_ << " N s";
+    if (dispersion_->active())
+    {
+        os  << ", turbulent fluctuation rms " << fluctuationRms_ << " m/s";
+    }
+    os  << nl
         << "wall time: fluid " << fluidTime << " s, DEM " << demTime_
         << " s, coupling " << couplingTime_ << " s (totals DEM "
         << demTimeTotal_ << " s, coupling " << couplingTimeTotal_ << " s)"

@@ -50,7 +50,9 @@ Description
     the warped faces of the O-grid around the specimen), alpha, pressure
     gradient and stress divergence at every grain give, through the forceModels, the drag coefficient K_i, the
     explicit force and the fluid velocity that the DEM uses in the next
-    step.
+    step. Optionally a turbulentDispersion model adds to each grain's
+    fluid velocity the fluctuation of the turbulence it is in (from k and
+    epsilon of the turbulence model), before the force models see it.
 
     Parallel: the cloud is replicated on every processor. Each grain belongs
     to the lowest-numbered processor whose mesh holds its centre; that
@@ -73,6 +75,7 @@ Usage
         forceModels         (diFeliceDrag pressureGradient viscousForce
                              archimedesBuoyancy);
         frozenUntil         1;          // [s], paper Sec. 4.2
+        turbulentDispersion none;       // or gosmanIoannides
     }
     \endverbatim
 
@@ -83,6 +86,7 @@ Usage
         smoothingLength   | diffusion smoothing length [m]     | no  | 0
         forceModels       | list of fluid force models         | yes |
         frozenUntil       | grains fixed until this time [s]   | no  | 0
+        turbulentDispersion | none or gosmanIoannides          | no  | none
     \endtable
 
 SourceFiles
@@ -99,6 +103,7 @@ SourceFiles
 #include "demCloud.H"
 #include "fluidForceModel.H"
 #include "voidFractionModel.H"
+#include "turbulentDispersionModel.H"
 #include "PtrList.H"
 #include "clockValue.H"
 #include "surfaceFields.H"
@@ -142,6 +147,13 @@ class demFluidCoupling
         autoPtr<voidFractionModel> voidFraction_;
 
         PtrList<fluidForceModel> forceModels_;
+
+        //- The turbulent velocity fluctuation the grains see
+        autoPtr<turbulentDispersionModel> dispersion_;
+
+        //- Root mean square of the grains' velocity fluctuation in the
+        //  last force update [m/s]
+        scalar fluctuationRms_;
 
         const scalar alphaMin_;
 

@@ -1,0 +1,46 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "turbulentDispersionModel.H"
+
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::turbulentDispersionModel>
+Foam::turbulentDispersionModel::New(const dictionary& couplingDict)
+{
+    const word modelName
+    (
+        couplingDict.getOrDefault<word>("turbulentDispersion", "none")
+    );
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelName);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            couplingDict,
+            "turbulentDispersion",
+            modelName,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return autoPtr<turbulentDispersionModel>
+    (
+        cstrIter()(couplingDict)
+    );
+}
+
+
+// ************************************************************************* //
