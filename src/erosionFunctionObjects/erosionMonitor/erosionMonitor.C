@@ -94,22 +94,8 @@ void Foam::functionObjects::erosionMonitor::summarise()
     const bool haveTau = nTau > 0;
     const scalar tauMean = haveTau ? tauSum/nTau : 0;
 
-    // Descent rate over all channels [mm/h]: h_p/t_e where a channel
-    // eroded, its drop over the duration where it did not
-    scalar descentRate = 0;
-    if (summary.valid() && summary.duration() > 0)
-    {
-        const scalar mmPerHour = 1e3*3600;
-        forAll(names_, i)
-        {
-            descentRate +=
-                summary.eroded(i)
-              ? protrusion_/max(summary.erosionTime(i), SMALL)
-              : max(initialHeights_[i] - heights_[i].last(), 0)
-               /summary.duration();
-        }
-        descentRate *= mmPerHour/names_.size();
-    }
+    // Descent rate over all channels [mm/h] (the curve file's 3rd column)
+    const scalar descentRate = summary.descentRate();
 
     // Summary in the log and in erosionSummary.dat
     const auto writeSummary = [&](Ostream& os)
@@ -126,7 +112,6 @@ void Foam::functionObjects::erosionMonitor::summarise()
             os.writeEntry(word("finalHeight" + names_[i]), heights_[i].last());
         }
         summary.write(os);
-        os.writeEntry("descentRate", descentRate);
         os.writeEntry("specimenGrains", specimenGrains_.size());
         os.writeEntry("specimenMass", specimenMass_);
         os.writeEntry("erodedGrains", nLeft_);

@@ -37,7 +37,8 @@ Foam::erosionSummary::erosionSummary
     endTime_(0),
     nSamples_(0),
     eroded_(names.size(), false),
-    erosionTime_(names.size(), Zero)
+    erosionTime_(names.size(), Zero),
+    drop_(names.size(), Zero)
 {
     if
     (
@@ -123,6 +124,9 @@ Foam::erosionSummary::erosionSummary
           ? initialHeights[i] - first.filtered(i).first()
           : 0;
         const scalar hpi = protrusion_ - offset;
+
+        // the drop from the initial height to the last sample
+        drop_[i] = first.filtered(i).first() + offset - h[i].last();
 
         if (mag(offset) <= 1e-12*protrusion_)
         {
@@ -255,6 +259,24 @@ Foam::scalar Foam::erosionSummary::erosionRateUpperBound() const
 }
 
 
+Foam::scalar Foam::erosionSummary::descentRate() const
+{
+    if (!valid() || !(duration() > 0))
+    {
+        return 0;
+    }
+    scalar sum = 0;
+    forAll(names_, i)
+    {
+        sum +=
+            eroded_[i]
+          ? protrusion_/max(erosionTime_[i], SMALL)
+          : max(drop_[i], scalar(0))/duration();
+    }
+    return sum/names_.size()*1000*3600;
+}
+
+
 void Foam::erosionSummary::write(Ostream& os) const
 {
     os.writeEntry("samples", nSamples_);
@@ -297,6 +319,7 @@ void Foam::erosionSummary::write(Ostream& os) const
         os.writeEntry("erosionRate", word("none"));
         os.writeEntry("erosionRateUpperBound", erosionRateUpperBound());
     }
+    os.writeEntry("descentRate", descentRate());
 }
 
 

@@ -37,7 +37,17 @@ Description
            \dot z = \frac{h_p}{\overline{t_e}} \quad [mm/h]
        \f]
        over the channels that eroded; with none, the upper bound
-       h_p/duration.
+       h_p/duration;
+    4. the descent rate over all channels, resolved below h_p as well:
+       \f[
+           \dot z_d = \frac{1}{N} \sum_i
+           \begin{cases}
+               h_p/t_{e,i} & \text{channel i eroded} \\
+               \max(h_{0,i} - h_i(t_{end}), 0)/(t_{end} - t_0) & \text{otherwise}
+           \end{cases}
+           \quad [mm/h]
+       \f]
+       (deposition counts as no descent).
 
     Fewer than 2 samples after t_0: no analysis (valid() is false).
 
@@ -88,6 +98,9 @@ class erosionSummary
         //- Per channel: eroded, and erosion time from startTime_ [s]
         boolList eroded_;
         scalarList erosionTime_;
+
+        //- Per channel: drop from the initial height to the last sample [m]
+        scalarList drop_;
 
 
 public:
@@ -184,6 +197,11 @@ public:
         //- Upper bound of the rate with no channel eroded: h_p/duration
         //  [mm/h]
         scalar erosionRateUpperBound() const;
+
+        //- Descent rate over all channels [mm/h]: h_p/t_e where a channel
+        //  eroded, its drop over the duration where it did not (0 if not
+        //  valid)
+        scalar descentRate() const;
 
         //- Write as keyword-value lines
         void write(Ostream& os) const;

@@ -137,6 +137,57 @@ TEST(erosionSummary, meanOverErodedChannels)
 }
 
 
+TEST(erosionSummary, descentRateOverAllChannels)
+{
+    // Ch1 erodes at 1 mm/s (t_e = 1 s: 3600 mm/h), Ch2 drops 0.25 mm/s
+    // without eroding (0.5 mm in the 2 s: 900 mm/h), Ch3 rises (deposition:
+    // no descent, 0): mean (3600 + 900 + 0)/3 = 1500 mm/h
+    series s(threeChannels(1e-3));
+    forAll(s.t, j)
+    {
+        s.h[1][j] = ramp(s.t[j], 1e-3, 0.25e-3);
+    }
+
+    // Initial heights given: the drops are exact (1e-9: round-off of the
+    // erosion time's transform)
+    const erosionSummary given
+    (
+        s.t, s.h, scalarList(3, 1e-3), release, cutoff, hp, names
+    );
+    EXPECT_NEAR(given.descentRate(), 1500, 1500*1e-9);
+
+    // From the filtered height at the release: the filter's mirrored
+    // extension bends a ramp at the series' start by about sigma_t times
+    // its speed, 13 ms x 0.25 mm/s = 3 um of Ch2's 0.5 mm (0.7 %): 1 %
+    const erosionSummary filtered
+    (
+        s.t, s.h, scalarList(), release, cutoff, hp, names
+    );
+    EXPECT_NEAR(filtered.descentRate(), 1500, 1500*0.01);
+
+    // Ch2 at 0.45 mm/s: 0.9 mm in 2 s, still short of h_p: 1620 mm/h, and
+    // (3600 + 1620 + 0)/3 = 1740 mm/h
+    forAll(s.t, j)
+    {
+        s.h[1][j] = ramp(s.t[j], 1e-3, 0.45e-3);
+    }
+    const erosionSummary faster
+    (
+        s.t, s.h, scalarList(3, 1e-3), release, cutoff, hp, names
+    );
+    EXPECT_FALSE(faster.eroded(1));
+    EXPECT_NEAR(faster.descentRate(), 1740, 1740*1e-9);
+
+    // No analysis: no rate
+    const erosionSummary none
+    (
+        scalarList({0.5}), List<scalarList>(3, scalarList({1e-3})),
+        scalarList(), release, cutoff, hp, names
+    );
+    EXPECT_EQ(none.descentRate(), 0);
+}
+
+
 TEST(erosionSummary, unevenSamplesAreResampled)
 {
     // Sample times jittered by up to 40 % of the step (an adjustable time
