@@ -52,6 +52,8 @@ Usage
         followed by "Fit")
       - \par -paper
         Also draw the paper's Table 2 curves (CC0, CC2, CC4)
+      - \par -paperTable \<file\>
+        Where those are (default \$EFADEMFOAM_PROJECT/etc/paperTable2)
       - \par -logScale
         Logarithmic rate axis (from 1 mm/h; points without erosion are not
         drawn)
@@ -65,6 +67,8 @@ Usage
 #include "OFstream.H"
 #include "IOstreams.H"
 #include "erosionCurveFit.H"
+#include "MinMax.H"
+#include "dictionary.H"
 
 #include <cstdlib>
 #include <sstream>
@@ -80,19 +84,48 @@ namespace
 //- A law of the paper's Table 2
 struct paperCurve
 {
-    const char* name;
+    word name;
     scalar tauC;    // Pa
     scalar k;       // mm/h
     scalar theta;   // -
 };
 
-// Paper Table 2 (MICP, this study)
-const paperCurve paperCurves[] =
+
+//- The laws of the paper's Table 2, from the project's etc/paperTable2
+//  (the one place they are kept), in the file's order
+List<paperCurve> readPaperCurves(const fileName& file)
 {
-    {"CC0 (paper Table 2)", 0.10, 2355, 0.89},
-    {"CC2 (paper Table 2)", 0.16, 1209, 0.73},
-    {"CC4 (paper Table 2)", 0.26, 1146, 0.94}
-};
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "cannot open the paper's Table 2: " << file << nl
+            << "    (source the project's etc/bashrc, or give -paperTable)"
+            << exit(FatalError);
+    }
+    const dictionary table(is);
+
+    DynamicList<paperCurve> curves;
+    for (const entry& e : table)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        const dictionary& d = e.dict();
+        curves.append
+        (
+            paperCurve
+            {
+                e.keyword(),
+                d.getCheck<scalar>("tauC", scalarMinMax::ge(0)),
+                d.getCheck<scalar>("k", scalarMinMax::ge(0)),
+                d.getCheck<scalar>("theta", scalarMinMax::ge(SMALL))
+            }
+        );
+    }
+    return List<paperCurve>(curves);
+}
 
 
 //- Read the (tau, zdot) points of a table file
@@ -158,7 +191,7 @@ void readPoints
 void writeCurve
 (
     OFstream& os,
-    const word& title,
+    const string& title,
     const scalar tauMax,
     const scalar tauC,
     const scalar k,
@@ -231,6 +264,12 @@ int main(int argc, char *argv[])
         " rate)"
     );
     argList::addBoolOption("paper", "Draw the paper's Table 2 curves");
+    argList::addOption
+    (
+        "paperTable",
+        "file",
+        "The paper's Table 2 (default $EFADEMFOAM_PROJECT/etc/paperTable2)"
+    );
     argList::addBoolOption("noPlot", "Do not run gnuplot");
 
     argList args(argc, argv, false, false, false);
@@ -256,6 +295,20 @@ int main(int argc, char *argv[])
             << " or later (column 1 is tau)" << exit(FatalError);
     }
     readPoints(file, rateColumn, tau, rate);
+
+    List<paperCurve> paperCurves;
+    if (args.found("paper"))
+    {
+        fileName table
+        (
+            args.getOrDefault<fileName>
+            (
+                "paperTable", "$EFADEMFOAM_PROJECT/etc/paperTable2"
+            )
+        );
+        table.expand();
+        paperCurves = readPaperCurves(table);
+    }
 
     const erosionCurveFit fit(tau, rate, threshold, residual);
 
@@ -362,7 +415,11 @@ int main(int argc, char *argv[])
             paperBlock = nBlocks;
             for (const paperCurve& c : paperCurves)
             {
-                writeCurve(os, c.name, tauMax, c.tauC, c.k, c.theta);
+                writeCurve
+                (
+                    os, string(c.name + " (paper Table 2)"), tauMax, c.tauC,
+                    c.k, c.theta
+                );
                 ++nBlocks;
             }
         }
@@ -410,13 +467,14 @@ int main(int argc, char *argv[])
         }
         if (paperBlock >= 0)
         {
-            const char* colours[] = {"#1f77b4", "#2ca02c", "#9467bd"};
-            for (label i = 0; i < 3; ++i)
+            const char* colours[] =
+                {"#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"};
+            forAll(paperCurves, i)
             {
                 os  << ", \\" << nl << "    '' index " << paperBlock + i
                     << " using 1:2 with lines lw 1.5 dt 2 lc rgb '"
-                    << colours[i] << "' title '" << paperCurves[i].name
-                    << "'";
+                    << colours[i % 5] << "' title '"
+                    << paperCurves[i].name.c_str() << " (paper Table 2)'";
             }
         }
         os  << nl;
