@@ -89,7 +89,7 @@ Foam::demWalls::demWalls
         const dictionary& wd = dict.subDict(names_[walli]);
         const word type(wd.get<word>("type"));
 
-        const word materialName(wd.lookupOrDefault<word>("material", "wall"));
+        const word materialName(wd.getOrDefault<word>("material", "wall"));
         element e;
         e.material = materials.index(materialName);
         e.wall = walli;
@@ -112,14 +112,14 @@ Foam::demWalls::demWalls
                     << exit(FatalIOError);
             }
             e.p1 /= mag(e.p1);
-            e.radius = wd.lookupOrDefault<scalar>("radius", VGREAT);
+            e.radius = wd.getOrDefault<scalar>("radius", VGREAT);
             elements_.append(e);
 
             if (type == "piston")
             {
-                speed_[walli] = wd.lookupOrDefault<scalar>("speed", 0);
+                speed_[walli] = wd.getOrDefault<scalar>("speed", 0);
                 remaining_[walli] =
-                    wd.lookupOrDefault<scalar>("travel", VGREAT);
+                    wd.getOrDefault<scalar>("travel", VGREAT);
             }
         }
         else if (type == "tube")
@@ -153,7 +153,7 @@ Foam::demWalls::demWalls
             const polyMesh& mesh = *meshPtr;
             const boundBox bounds
             (
-                wd.lookupOrDefault<boundBox>("bounds", mesh.bounds())
+                wd.getOrDefault<boundBox>("bounds", mesh.bounds())
             );
             const pointField& pts = mesh.points();
 

@@ -205,7 +205,7 @@ bool Foam::functionObjects::efaWallShearStress::read(const dictionary& dict)
     }
 
     // Inlet: flux and area give v, area and wetted perimeter give D_h
-    const word inletName(dict.lookupOrDefault<word>("inletPatch", "inlet"));
+    const word inletName(dict.getOrDefault<word>("inletPatch", "inlet"));
     inletPatchID_ = pbm.findPatchID(inletName);
     if (inletPatchID_ < 0)
     {

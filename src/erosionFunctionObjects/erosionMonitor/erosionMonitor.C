@@ -358,7 +358,7 @@ bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    cloudName_ = dict.lookupOrDefault<word>("cloud", "demCloud");
+    cloudName_ = dict.getOrDefault<word>("cloud", "demCloud");
     if (!time_.foundObject<demCloud>(cloudName_))
     {
         FatalIOErrorInFunction(dict)
@@ -405,9 +405,9 @@ bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
             [](const scalar x) { return x >= 0; }
         );
 
-    shearStressFrom_ = dict.lookupOrDefault<word>("shearStressFrom", word());
+    shearStressFrom_ = dict.getOrDefault<word>("shearStressFrom", word());
     shearStressPatch_ =
-        dict.lookupOrDefault<word>("shearStressPatch", "specimen");
+        dict.getOrDefault<word>("shearStressPatch", "specimen");
 
     curveFile_.clear();
     if (dict.readIfPresent("curveFile", curveFile_))
@@ -427,7 +427,7 @@ bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
         curveFile_.clean();
     }
 
-    stopWhenEroded_ = dict.lookupOrDefault<bool>("stopWhenEroded", false);
+    stopWhenEroded_ = dict.getOrDefault<bool>("stopWhenEroded", false);
     stopDelay_ =
         dict.getCheckOrDefault<scalar>
         (

@@ -89,13 +89,13 @@ Foam::specimenSurface::specimenSurface(const dictionary& dict)
 :
     specimenSurface
     (
-        dict.lookupOrDefault<point>("centre", centreDefault),
+        dict.getOrDefault<point>("centre", centreDefault),
         dict.getCheckOrDefault<scalar>
         (
             "radius", radiusDefault, [](const scalar x) { return x > 0; }
         ),
-        dict.lookupOrDefault<vector>("flowDirection", vector(1, 0, 0)),
-        dict.lookupOrDefault<vector>("verticalDirection", vector(0, 0, 1)),
+        dict.getOrDefault<vector>("flowDirection", vector(1, 0, 0)),
+        dict.getOrDefault<vector>("verticalDirection", vector(0, 0, 1)),
         dict.getCheckOrDefault<label>
         (
             "nWindows", nWindowsDefault, [](const label n) { return n >= 1; }
@@ -104,7 +104,7 @@ Foam::specimenSurface::specimenSurface(const dictionary& dict)
         (
             "depth", depthDefault, [](const scalar x) { return x >= 0; }
         ),
-        dict.lookupOrDefault<scalar>("regionTop", regionTopDefault),
+        dict.getOrDefault<scalar>("regionTop", regionTopDefault),
         dict.getCheckOrDefault<label>
         (
             "nTopGrains",
