@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Description
+    Helpers of the specimenPreparation unit tests: a Time in a clean
+    scratch case <cwd>/specimenPreparationUnit/<caseName>, and the cloud
+    settings of a small tube (radius 3 mm, cavity 2 mm, piston normal +z,
+    tube top at the origin) with a 'preparation' dictionary.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef specimenTestCase_H
+#define specimenTestCase_H
+
+#include "Time.H"
+#include "OSspecific.H"
+#include "HashPtrTable.H"
+#include "IStringStream.H"
+#include <string>
+
+namespace Foam
+{
+namespace specimenTest
+{
+
+//- A Time in a clean scratch case, one per case name for the test run
+inline Time& scratchTime(const word& caseName)
+{
+    static HashPtrTable<Time> times;
+    if (!times.found(caseName))
+    {
+        const fileName rootDir(cwd()/"specimenPreparationUnit");
+        if (isDir(rootDir/caseName))
+        {
+            rmDir(rootDir/caseName);
+        }
+        mkDir(rootDir/caseName/"constant");
+        times.set
+        (
+            caseName,
+            new Time(rootDir, caseName, "system", "constant", false, false)
+        );
+    }
+    return *times[caseName];
+}
+
+
+//- Cloud settings: sand and wall (Y 5e7 Pa, nu 0.25, e 0.5, mu 0.5),
+//  gravity -z, DEM step 1e-6 s, a piston 'height' below the tube top and
+//  the tube of radius 3 mm; prepExtra and extra are added to the
+//  'preparation' dictionary and to the top level
+inline dictionary specimenDict
+(
+    const std::string& prepExtra = "",
+    const std::string& extra = "cohesionModel none;"
+)
+{
+    const std::string text =
+        "timeStep 1e-6; gravity (0 0 -9.81); skin 1e-4;"
+        " particleMaterial sand; density 2650; characteristicVelocity 0.5;"
+        " contactModel hertzMindlin; rollingResistanceModel none;"
+        " materials {"
+        " sand { youngsModulus 5e7; poissonsRatio 0.25; restitution 0.5;"
+        " friction 0.5; cohesionEnergyDensity 0; }"
+        " wall { youngsModulus 5e7; poissonsRatio 0.25; restitution 0.5;"
+        " friction 0.5; cohesionEnergyDensity 0; } }"
+        " walls {"
+        " piston { type piston; point (0 0 -0.005); normal (0 0 1);"
+        " radius 0.003; speed 0; }"
+        " tube { type tube; point (0 0 0); axis (0 0 1); radius 0.003;"
+        " sMin -0.006; sMax 0; } }"
+        " removal { bounds (-1 -1 -1) (1 1 1); }"
+        " preparation { centre (0 0 0); radius 0.003; height 0.002;"
+        " voidRatio 0.6; piston piston; tube tube; funnelHeight 0.012;"
+        + prepExtra + " }"
+        + extra;
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+} // End namespace specimenTest
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
