@@ -168,6 +168,21 @@ TEST(specimenPreparation, generation)
 }
 
 
+// (a) A funnel too low for the grains generated is an error naming the
+// entry (about 217 grains: about 10 lattice layers of 0.935 mm)
+TEST(specimenPreparation, generationFunnelTooLowFails)
+{
+    specimenPreparation prep
+    (
+        specimenTest::scratchTime("lowFunnel"), nullptr,
+        specimenTest::specimenDict("funnelHeight 0.004;")
+    );
+    autoPtr<demCloud> cloudPtr(prep.newPluviationCloud());
+    EXPECT_THROW(prep.generate(cloudPtr()), Foam::error);
+    EXPECT_EQ(cloudPtr->size(), 0);
+}
+
+
 // (c) Strike-off: hand-placed grains (tube radius 3 mm, tube top s = 0);
 // exactly those whose centre is above the tube top or radially outside the
 // tube are removed, whatever their size; the others keep their positions
