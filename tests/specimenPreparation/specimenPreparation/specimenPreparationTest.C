@@ -178,7 +178,16 @@ TEST(specimenPreparation, generationFunnelTooLowFails)
         specimenTest::specimenDict("funnelHeight 0.004;")
     );
     autoPtr<demCloud> cloudPtr(prep.newPluviationCloud());
-    EXPECT_THROW(prep.generate(cloudPtr()), Foam::error);
+    std::string message;
+    try
+    {
+        prep.generate(cloudPtr());
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message();
+    }
+    EXPECT_NE(message.find("funnelHeight"), std::string::npos) << message;
     EXPECT_EQ(cloudPtr->size(), 0);
 }
 
