@@ -151,7 +151,7 @@ Foam::sieveDistribution::sieveDistribution(const dictionary& dict)
 :
     sieveDistribution
     (
-        dict.lookupOrDefault<List<Tuple2<scalar, scalar>>>
+        dict.getOrDefault<List<Tuple2<scalar, scalar>>>
         (
             "sieve",
             ottawa2030()

@@ -133,7 +133,7 @@ Foam::specimenPreparation::specimenPreparation
     (
         prep_.getCheckOrDefault<scalar>("overfill", 1.3, scalarMinMax::ge(1))
     ),
-    protrusion_(prep_.lookupOrDefault<scalar>("protrusion", 1e-3)),
+    protrusion_(prep_.getOrDefault<scalar>("protrusion", 1e-3)),
     protrusionTol_
     (
         prep_.getCheckOrDefault<scalar>
@@ -142,8 +142,8 @@ Foam::specimenPreparation::specimenPreparation
         )
     ),
     pistonName_(prep_.get<word>("piston")),
-    tubeName_(prep_.lookupOrDefault<word>("tube", "tube")),
-    funnelHeight_(prep_.lookupOrDefault<scalar>("funnelHeight", 0.014)),
+    tubeName_(prep_.getOrDefault<word>("tube", "tube")),
+    funnelHeight_(prep_.getOrDefault<scalar>("funnelHeight", 0.014)),
     pistonSpeed_
     (
         prep_.getCheckOrDefault<scalar>
@@ -165,11 +165,11 @@ Foam::specimenPreparation::specimenPreparation
             "settleTime", 0.3, scalarMinMax::ge(SMALL)
         )
     ),
-    nSamples_(prep_.lookupOrDefault<label>("interiorSamples", 200000)),
-    rho_(props_.lookupOrDefault<scalar>("density", 2650)),
-    overlapTol_(props_.lookupOrDefault<scalar>("overlapTolerance", 0.01)),
+    nSamples_(prep_.getOrDefault<label>("interiorSamples", 200000)),
+    rho_(props_.getOrDefault<scalar>("density", 2650)),
+    overlapTol_(props_.getOrDefault<scalar>("overlapTolerance", 0.01)),
     sieve_(prep_),
-    rnd_(prep_.lookupOrDefault<label>("seed", 1)),
+    rnd_(prep_.getOrDefault<label>("seed", 1)),
     axis_(Zero),
     nTarget_(0),
     nGenerate_(0)
