@@ -12,42 +12,13 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "archimedesBuoyancy.H"
-#include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
+#include "fluidForce.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(archimedesBuoyancy, 0);
-    addToRunTimeSelectionTable(fluidForceModel, archimedesBuoyancy, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::archimedesBuoyancy::archimedesBuoyancy
-(
-    const dictionary& dict,
-    const fluidProperties& fluid
-)
-:
-    fluidForceModel(dict, fluid)
-{}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::archimedesBuoyancy::add
-(
-    const grain& p,
-    const fluidAtGrain& f,
-    vector& explicitForce,
-    scalar& dragCoeff
-) const
-{
-    const scalar Vp = constant::mathematical::pi*pow3(p.d)/6;
-    explicitForce -= fluid_.rho*Vp*fluid_.g;
+    makeFluidForce(archimedesBuoyancy);
 }
 
 

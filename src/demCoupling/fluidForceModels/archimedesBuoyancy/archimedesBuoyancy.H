@@ -29,6 +29,10 @@ Usage
     \endverbatim
     No coefficients.
 
+See also
+    Foam::fluidForcePhysics
+    Foam::fluidForce
+
 SourceFiles
     archimedesBuoyancy.C
 
@@ -37,7 +41,7 @@ SourceFiles
 #ifndef archimedesBuoyancy_H
 #define archimedesBuoyancy_H
 
-#include "fluidForceModel.H"
+#include "fluidForcePhysics.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,46 +49,40 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class archimedesBuoyancy Declaration
+                     Class archimedesBuoyancy Declaration
 \*---------------------------------------------------------------------------*/
 
 class archimedesBuoyancy
 :
-    public fluidForceModel
+    public fluidForcePhysics
 {
-
 public:
 
-    //- Runtime type information
-    TypeName("archimedesBuoyancy");
+    // Static Data
+
+        //- Balanced inside the fluid equations (model A): not exchanged
+        static constexpr bool exchangedWithFluid = false;
 
 
     // Constructors
 
-        //- Construct from the coupling dictionary and the fluid
-        archimedesBuoyancy(const dictionary& dict, const fluidProperties& fluid);
-
-
-    //- Destructor
-    virtual ~archimedesBuoyancy() = default;
+        //- Construct from its coefficients: it has none
+        explicit archimedesBuoyancy(const dictionary&)
+        {}
 
 
     // Member Functions
 
-        //- Balanced inside the fluid equations (model A): not exchanged
-        virtual bool exchangedWithFluid() const
-        {
-            return false;
-        }
-
-        //- Add the force on one grain
-        virtual void add
+        //- The explicit force [N]
+        vector force
         (
             const grain& p,
-            const fluidAtGrain& f,
-            vector& explicitForce,
-            scalar& dragCoeff
-        ) const;
+            const fluidAtGrain&,
+            const fluidProperties& fluid
+        ) const
+        {
+            return -fluid.rho*p.volume()*fluid.g;
+        }
 };
 
 

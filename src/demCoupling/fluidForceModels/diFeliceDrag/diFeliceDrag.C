@@ -12,49 +12,47 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "diFeliceDrag.H"
-#include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
+#include "fluidForce.H"
 #include "MinMax.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(diFeliceDrag, 0);
-    addToRunTimeSelectionTable(fluidForceModel, diFeliceDrag, dictionary);
+    makeFluidForce(diFeliceDrag);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::diFeliceDrag::diFeliceDrag
-(
-    const dictionary& dict,
-    const fluidProperties& fluid
-)
+Foam::diFeliceDrag::diFeliceDrag(const dictionary& coeffs)
 :
-    fluidForceModel(dict, fluid),
     alphaMin_
     (
-        dict.optionalSubDict(typeName + "Coeffs")
-       .getCheckOrDefault<scalar>("alphaMin", 0.3, scalarMinMax(SMALL, 1))
+        coeffs.getCheckOrDefault<scalar>
+        (
+            "alphaMin",
+            0.3,
+            scalarMinMax(SMALL, 1)
+        )
     )
-{}
+{
+    Info<< "    diFeliceDrag: alphaMin " << alphaMin_ << endl;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::diFeliceDrag::add
+Foam::scalar Foam::diFeliceDrag::dragCoeff
 (
     const grain& p,
     const fluidAtGrain& f,
-    vector& explicitForce,
-    scalar& dragCoeff
+    const fluidProperties& fluid
 ) const
 {
     const scalar alpha = min(max(f.alpha, alphaMin_), 1.0);
     const scalar magUr = mag(f.U - p.v);
-    const scalar Re = p.d*alpha*magUr/fluid_.nu;
+    const scalar Re = p.d*alpha*magUr/fluid.nu;
 
     // chi -> 3.7 as Re -> 0 (the exponential vanishes)
     const scalar chi =
@@ -64,10 +62,10 @@ void Foam::diFeliceDrag::add
 
     // C_d |U_r| without the 1/sqrt(Re) singularity
     const scalar CdMagUr =
-        sqr(0.63*std::sqrt(magUr) + 4.8*std::sqrt(fluid_.nu/(p.d*alpha)));
+        sqr(0.63*std::sqrt(magUr) + 4.8*std::sqrt(fluid.nu/(p.d*alpha)));
 
-    dragCoeff +=
-        0.5*CdMagUr*fluid_.rho*0.25*constant::mathematical::pi*sqr(p.d)
+    return
+        0.5*CdMagUr*fluid.rho*0.25*constant::mathematical::pi*sqr(p.d)
        *std::pow(alpha, 2 - chi);
 }
 

@@ -27,7 +27,9 @@ Description
         \vec F_d = \frac{1}{2} C_d \rho \frac{\pi d^2}{4} |U_r| \vec U_r
             \alpha^{2-\chi}, \quad \vec U_r = \vec U_f - \vec v
     \f]
-    with alpha clamped to [alphaMin, 1] (CFDEMcoupling: 0.3). Written as
+    with alpha clamped to [alphaMin, 1] (CFDEMcoupling: 0.3). C_d is the
+    single-sphere correlation of Dallavalle (1948) that Di Felice uses, chi
+    his fit of the voidage exponent to bed data. Written as
     K (U_f - v) with C_d |U_r| = (0.63 sqrt|U_r| + 4.8 sqrt(nu/(d alpha)))^2,
     which stays finite as U_r -> 0.
 
@@ -46,6 +48,10 @@ Usage
         alphaMin | lower clamp of alpha in (0,1] | no       | 0.3
     \endtable
 
+See also
+    Foam::fluidForcePhysics
+    Foam::fluidForce
+
 SourceFiles
     diFeliceDrag.C
 
@@ -54,7 +60,7 @@ SourceFiles
 #ifndef diFeliceDrag_H
 #define diFeliceDrag_H
 
-#include "fluidForceModel.H"
+#include "fluidForcePhysics.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,12 +68,12 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class diFeliceDrag Declaration
+                        Class diFeliceDrag Declaration
 \*---------------------------------------------------------------------------*/
 
 class diFeliceDrag
 :
-    public fluidForceModel
+    public fluidForcePhysics
 {
     // Private Data
 
@@ -77,35 +83,26 @@ class diFeliceDrag
 
 public:
 
-    //- Runtime type information
-    TypeName("diFeliceDrag");
+    // Static Data
+
+        //- Drag-type: its reaction enters the fluid
+        static constexpr bool exchangedWithFluid = true;
 
 
     // Constructors
 
-        //- Construct from the coupling dictionary and the fluid
-        diFeliceDrag(const dictionary& dict, const fluidProperties& fluid);
-
-
-    //- Destructor
-    virtual ~diFeliceDrag() = default;
+        //- Construct from its coefficients (diFeliceDragCoeffs)
+        explicit diFeliceDrag(const dictionary& coeffs);
 
 
     // Member Functions
 
-        //- Drag-type: its reaction enters the fluid
-        virtual bool exchangedWithFluid() const
-        {
-            return true;
-        }
-
-        //- Add the force on one grain
-        virtual void add
+        //- The drag coefficient K [kg/s]
+        scalar dragCoeff
         (
             const grain& p,
             const fluidAtGrain& f,
-            vector& explicitForce,
-            scalar& dragCoeff
+            const fluidProperties& fluid
         ) const;
 };
 

@@ -36,6 +36,14 @@ Description
     pressure, which the kinematic p of efaDemFoam does not contain.
     exchangedWithFluid() says which kind a model is.
 
+    A force model is a small class with its physics and its coefficients
+    (see fluidForcePhysics), made selectable by makeFluidForce (fluidForce);
+    this base is the interface demFluidCoupling uses.
+
+See also
+    Foam::fluidForce
+    Foam::fluidForcePhysics
+
 SourceFiles
     fluidForceModel.C
     fluidForceModelNew.C
@@ -49,6 +57,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "vector.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -83,6 +92,12 @@ public:
             scalar d;
             //- Velocity [m/s]
             vector v;
+
+            //- Volume of the sphere [m3]
+            scalar volume() const
+            {
+                return constant::mathematical::pi*pow3(d)/6;
+            }
         };
 
         //- The fluid at the grain's position

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fluidForceModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,20 +23,11 @@ Foam::autoPtr<Foam::fluidForceModel> Foam::fluidForceModel::New
     const fluidProperties& fluid
 )
 {
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelName);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "forceModels",
-            modelName,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<fluidForceModel>(cstrIter()(dict, fluid));
+    return selectModel<fluidForceModel>(dict, "forceModels", modelName)
+    (
+        dict,
+        fluid
+    );
 }
 
 

@@ -12,42 +12,13 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "viscousForce.H"
-#include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
+#include "fluidForce.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(viscousForce, 0);
-    addToRunTimeSelectionTable(fluidForceModel, viscousForce, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::viscousForce::viscousForce
-(
-    const dictionary& dict,
-    const fluidProperties& fluid
-)
-:
-    fluidForceModel(dict, fluid)
-{}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::viscousForce::add
-(
-    const grain& p,
-    const fluidAtGrain& f,
-    vector& explicitForce,
-    scalar& dragCoeff
-) const
-{
-    const scalar Vp = constant::mathematical::pi*pow3(p.d)/6;
-    explicitForce += Vp*f.divTau;
+    makeFluidForce(viscousForce);
 }
 
 

@@ -30,6 +30,10 @@ Usage
     \endverbatim
     No coefficients.
 
+See also
+    Foam::fluidForcePhysics
+    Foam::fluidForce
+
 SourceFiles
     viscousForce.C
 
@@ -38,7 +42,7 @@ SourceFiles
 #ifndef viscousForce_H
 #define viscousForce_H
 
-#include "fluidForceModel.H"
+#include "fluidForcePhysics.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,46 +50,40 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class viscousForce Declaration
+                        Class viscousForce Declaration
 \*---------------------------------------------------------------------------*/
 
 class viscousForce
 :
-    public fluidForceModel
+    public fluidForcePhysics
 {
-
 public:
 
-    //- Runtime type information
-    TypeName("viscousForce");
+    // Static Data
+
+        //- Balanced inside the fluid equations (model A): not exchanged
+        static constexpr bool exchangedWithFluid = false;
 
 
     // Constructors
 
-        //- Construct from the coupling dictionary and the fluid
-        viscousForce(const dictionary& dict, const fluidProperties& fluid);
-
-
-    //- Destructor
-    virtual ~viscousForce() = default;
+        //- Construct from its coefficients: it has none
+        explicit viscousForce(const dictionary&)
+        {}
 
 
     // Member Functions
 
-        //- Balanced inside the fluid equations (model A): not exchanged
-        virtual bool exchangedWithFluid() const
-        {
-            return false;
-        }
-
-        //- Add the force on one grain
-        virtual void add
+        //- The explicit force [N]
+        vector force
         (
             const grain& p,
             const fluidAtGrain& f,
-            vector& explicitForce,
-            scalar& dragCoeff
-        ) const;
+            const fluidProperties&
+        ) const
+        {
+            return p.volume()*f.divTau;
+        }
 };
 
 

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "turbulentDispersionModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -23,23 +24,12 @@ Foam::turbulentDispersionModel::New(const dictionary& couplingDict)
         couplingDict.getOrDefault<word>("turbulentDispersion", "none")
     );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelName);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            couplingDict,
-            "turbulentDispersion",
-            modelName,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<turbulentDispersionModel>
+    return selectModel<turbulentDispersionModel>
     (
-        cstrIter()(couplingDict)
-    );
+        couplingDict,
+        "turbulentDispersion",
+        modelName
+    )(couplingDict);
 }
 
 

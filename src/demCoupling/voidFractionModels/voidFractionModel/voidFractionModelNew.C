@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "voidFractionModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -21,22 +22,16 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
     const polyMesh& mesh
 )
 {
-    const word modelType(dict.getOrDefault<word>("voidFractionModel", "divided"));
+    const word modelType
+    (
+        dict.getOrDefault<word>("voidFractionModel", "divided")
+    );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "voidFractionModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<voidFractionModel>(cstrIter()(dict, mesh));
+    return selectModel<voidFractionModel>(dict, "voidFractionModel", modelType)
+    (
+        dict,
+        mesh
+    );
 }
 
 

@@ -12,30 +12,16 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cohesionModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::cohesionModel> Foam::cohesionModel::New
-(
-    const dictionary& dict
-)
+Foam::autoPtr<Foam::cohesionModel>
+Foam::cohesionModel::New(const dictionary& dict)
 {
     const word modelType(dict.get<word>("cohesionModel"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "cohesionModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<cohesionModel>(cstrIter()(dict));
+    return selectModel<cohesionModel>(dict, "cohesionModel", modelType)(dict);
 }
 
 

@@ -12,30 +12,16 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::contactModel> Foam::contactModel::New
-(
-    const dictionary& dict
-)
+Foam::autoPtr<Foam::contactModel>
+Foam::contactModel::New(const dictionary& dict)
 {
     const word modelType(dict.get<word>("contactModel"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "contactModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<contactModel>(cstrIter()(dict));
+    return selectModel<contactModel>(dict, "contactModel", modelType)(dict);
 }
 
 

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rollingResistanceModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -23,20 +24,12 @@ Foam::rollingResistanceModel::New(const dictionary& dict)
         dict.getOrDefault<word>("rollingResistanceModel", "none")
     );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "rollingResistanceModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<rollingResistanceModel>(cstrIter()(dict));
+    return selectModel<rollingResistanceModel>
+    (
+        dict,
+        "rollingResistanceModel",
+        modelType
+    )(dict);
 }
 
 

@@ -11,43 +11,14 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "pressureGradientForce.H"
-#include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
+#include "pressureGradient.H"
+#include "fluidForce.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(pressureGradientForce, 0);
-    addToRunTimeSelectionTable(fluidForceModel, pressureGradientForce, dictionary);
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::pressureGradientForce::pressureGradientForce
-(
-    const dictionary& dict,
-    const fluidProperties& fluid
-)
-:
-    fluidForceModel(dict, fluid)
-{}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::pressureGradientForce::add
-(
-    const grain& p,
-    const fluidAtGrain& f,
-    vector& explicitForce,
-    scalar& dragCoeff
-) const
-{
-    const scalar Vp = constant::mathematical::pi*pow3(p.d)/6;
-    explicitForce -= Vp*f.gradP;
+    makeFluidForce(pressureGradient);
 }
 
 

@@ -10,7 +10,7 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Class
-    Foam::pressureGradientForce
+    Foam::pressureGradient
 
 Group
     grpDemCoupling
@@ -30,15 +30,19 @@ Usage
     \endverbatim
     No coefficients.
 
+See also
+    Foam::fluidForcePhysics
+    Foam::fluidForce
+
 SourceFiles
-    pressureGradientForce.C
+    pressureGradient.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef pressureGradientForce_H
-#define pressureGradientForce_H
+#ifndef pressureGradient_H
+#define pressureGradient_H
 
-#include "fluidForceModel.H"
+#include "fluidForcePhysics.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,46 +50,40 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class pressureGradientForce Declaration
+                      Class pressureGradient Declaration
 \*---------------------------------------------------------------------------*/
 
-class pressureGradientForce
+class pressureGradient
 :
-    public fluidForceModel
+    public fluidForcePhysics
 {
-
 public:
 
-    //- Runtime type information
-    TypeName("pressureGradient");
+    // Static Data
+
+        //- Balanced inside the fluid equations (model A): not exchanged
+        static constexpr bool exchangedWithFluid = false;
 
 
     // Constructors
 
-        //- Construct from the coupling dictionary and the fluid
-        pressureGradientForce(const dictionary& dict, const fluidProperties& fluid);
-
-
-    //- Destructor
-    virtual ~pressureGradientForce() = default;
+        //- Construct from its coefficients: it has none
+        explicit pressureGradient(const dictionary&)
+        {}
 
 
     // Member Functions
 
-        //- Balanced inside the fluid equations (model A): not exchanged
-        virtual bool exchangedWithFluid() const
-        {
-            return false;
-        }
-
-        //- Add the force on one grain
-        virtual void add
+        //- The explicit force [N]
+        vector force
         (
             const grain& p,
             const fluidAtGrain& f,
-            vector& explicitForce,
-            scalar& dragCoeff
-        ) const;
+            const fluidProperties&
+        ) const
+        {
+            return -p.volume()*f.gradP;
+        }
 };
 
 

@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::fluidForcePhysics
+
+Group
+    grpDemCoupling
+
+Description
+    What a fluid force model states, and the defaults of what it need not.
+    A model derives from this class and gives:
+    - its coefficients, read in its constructor from the dictionary it gets
+      (the sub-dictionary <name>Coeffs of 'coupling', or 'coupling' itself
+      if there is none);
+    - \c exchangedWithFluid, whether the reaction of the force enters the
+      fluid's momentum exchange term (model A: drag and lift do);
+    - one or both parts of its force on a grain,
+      \f[
+          \vec F = \vec F_e + K (\vec U_f - \vec v)
+      \f]
+      force() the explicit part F_e [N], dragCoeff() the drag coefficient
+      K [kg/s]; the part it does not give is zero (the defaults below).
+
+    makeFluidForce(name) (fluidForce.H), in the model's .C, makes it
+    selectable as 'name' in forceModels.
+
+Usage
+    A model, e.g. Foam::pressureGradient (pressureGradient.H):
+    \verbatim
+    class pressureGradient
+    :
+        public fluidForcePhysics
+    {
+    public:
+
+        static constexpr bool exchangedWithFluid = false;
+
+        explicit pressureGradient(const dictionary&)
+        {}
+
+        vector force
+        (
+            const grain& p,
+            const fluidAtGrain& f,
+            const fluidProperties&
+        ) const
+        {
+            return -p.volume()*f.gradP;
+        }
+    };
+    \endverbatim
+    and in pressureGradient.C
+    \verbatim
+    namespace Foam
+    {
+        makeFluidForce(pressureGradient);
+    }
+    \endverbatim
+
+SourceFiles
+    fluidForcePhysics.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fluidForcePhysics_H
+#define fluidForcePhysics_H
+
+#include "fluidForceModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class fluidForcePhysics Declaration
+\*---------------------------------------------------------------------------*/
+
+class fluidForcePhysics
+{
+public:
+
+    // Public Data Types
+
+        //- The fluid's properties (SI)
+        typedef fluidForceModel::fluidProperties fluidProperties;
+
+        //- The grain, as a fluid force needs it
+        typedef fluidForceModel::grain grain;
+
+        //- The fluid at the grain's position
+        typedef fluidForceModel::fluidAtGrain fluidAtGrain;
+
+
+    // Member Functions
+
+        //- The explicit force [N]: none unless the model gives one
+        vector force
+        (
+            const grain&,
+            const fluidAtGrain&,
+            const fluidProperties&
+        ) const
+        {
+            return Zero;
+        }
+
+        //- The drag coefficient K [kg/s]: none unless the model gives one
+        scalar dragCoeff
+        (
+            const grain&,
+            const fluidAtGrain&,
+            const fluidProperties&
+        ) const
+        {
+            return 0;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
