@@ -67,8 +67,7 @@ public:
     // Constructors
 
         //- Construct from its coefficients: it has none
-        explicit archimedesBuoyancy(const dictionary&)
-        {}
+        using fluidForcePhysics::fluidForcePhysics;
 
 
     // Member Functions

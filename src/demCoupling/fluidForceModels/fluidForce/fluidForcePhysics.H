@@ -20,7 +20,7 @@ Description
     A model derives from this class and gives:
     - its coefficients, read in its constructor from the dictionary it gets
       (the sub-dictionary <name>Coeffs of 'coupling', or 'coupling' itself
-      if there is none);
+      if there is none); a model with none inherits the constructor;
     - \c exchangedWithFluid, whether the reaction of the force enters the
       fluid's momentum exchange term (model A: drag and lift do);
     - one or both parts of its force on a grain,
@@ -34,37 +34,9 @@ Description
     selectable as 'name' in forceModels.
 
 Usage
-    A model, e.g. Foam::pressureGradient (pressureGradient.H):
-    \verbatim
-    class pressureGradient
-    :
-        public fluidForcePhysics
-    {
-    public:
-
-        static constexpr bool exchangedWithFluid = false;
-
-        explicit pressureGradient(const dictionary&)
-        {}
-
-        vector force
-        (
-            const grain& p,
-            const fluidAtGrain& f,
-            const fluidProperties&
-        ) const
-        {
-            return -p.volume()*f.gradP;
-        }
-    };
-    \endverbatim
-    and in pressureGradient.C
-    \verbatim
-    namespace Foam
-    {
-        makeFluidForce(pressureGradient);
-    }
-    \endverbatim
+    pressureGradient.H is a model with an explicit force and no
+    coefficients, diFeliceDrag.H one with a drag coefficient and a
+    coefficient (its Coeffs sub-dictionary).
 
 SourceFiles
     fluidForcePhysics.H
@@ -99,6 +71,17 @@ public:
 
         //- The fluid at the grain's position
         typedef fluidForceModel::fluidAtGrain fluidAtGrain;
+
+
+    // Constructors
+
+        //- Construct with no coefficients
+        fluidForcePhysics() = default;
+
+        //- Construct from the coefficients of a model that has none
+        //  (inherited: using fluidForcePhysics::fluidForcePhysics)
+        explicit fluidForcePhysics(const dictionary&)
+        {}
 
 
     // Member Functions

@@ -68,8 +68,7 @@ public:
     // Constructors
 
         //- Construct from its coefficients: it has none
-        explicit viscousForce(const dictionary&)
-        {}
+        using fluidForcePhysics::fluidForcePhysics;
 
 
     // Member Functions
