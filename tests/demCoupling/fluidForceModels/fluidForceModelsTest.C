@@ -64,6 +64,15 @@ const scalar roundOff = 1e-12;
 
 const scalar pi = constant::mathematical::pi;
 
+// The project's force models, by their words in forceModels
+const wordList allForces
+{
+    "diFeliceDrag",
+    "pressureGradient",
+    "viscousForce",
+    "archimedesBuoyancy"
+};
+
 autoPtr<fluidForceModel> select(const word& name, const string& coupling = "")
 {
     IStringStream is(coupling);
@@ -236,11 +245,7 @@ TEST(fluidForceModels, addToWhatIsThere)
 {
     // Each model adds to the sums over the models, leaving the other part
     // as it is
-    for
-    (
-        const word name
-      : {"diFeliceDrag", "pressureGradient", "viscousForce", "archimedesBuoyancy"}
-    )
+    for (const word& name : allForces)
     {
         const autoPtr<fluidForceModel> model(select(name));
         const added alone = add(model());
@@ -271,11 +276,7 @@ TEST(fluidForceModels, exchangedWithFluid)
 
 TEST(fluidForceModels, typeIsTheDictionaryWord)
 {
-    for
-    (
-        const word name
-      : {"diFeliceDrag", "pressureGradient", "viscousForce", "archimedesBuoyancy"}
-    )
+    for (const word& name : allForces)
     {
         EXPECT_EQ(select(name)->type(), name);
     }
