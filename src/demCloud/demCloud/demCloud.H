@@ -131,10 +131,18 @@ Usage
     stability limit 2/omega_max unless forceTimeStep, a warning below 20
     steps per bond period 2 pi/omega_max.
 
+    The parts of the cloud are classes of their own: demGrains (the
+    per-grain storage, one field registry, grainStorage), neighbourList
+    (linked cells + Verlet skin), verletIntegrator (the half kick),
+    grainRemoval (removal criteria, postProcessing/<name>Removal) and
+    timeStepCheck (Rayleigh, Hertz, bond limits).
+
 SourceFiles
     demCloud.C
     demCloudForces.C
     demCloudIO.C
+    demCloudOpenFOAMCloud.C
+    demCloudStartChecks.C
     demCloudBonds.C
 
 \*---------------------------------------------------------------------------*/
@@ -146,12 +154,14 @@ SourceFiles
 #include "regIOobject.H"
 #include "DynamicList.H"
 #include "vectorField.H"
-#include "boundBox.H"
-#include "OFstream.H"
 #include "contactLaw.H"
 #include "contactHistory.H"
 #include "demWalls.H"
 #include "prescribedMotion.H"
+#include "demGrains.H"
+#include "neighbourList.H"
+#include "grainRemoval.H"
+#include "timeStepCheck.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -167,27 +177,18 @@ class polyMesh;
 
 class demCloud
 :
-    public regIOobject
+    public regIOobject,
+    protected demGrains
 {
 public:
 
     // Public Data Types
 
         //- A particle pair of the neighbour list with its history
-        struct pairEntry
-        {
-            label i;
-            label j;
-            contactHistory history;
-        };
+        typedef neighbourList::pairEntry pairEntry;
 
         //- A particle-wall element pair with its history
-        struct wallEntry
-        {
-            label i;
-            label w;
-            contactHistory history;
-        };
+        typedef neighbourList::wallEntry wallEntry;
 
 
 private:
@@ -218,11 +219,8 @@ private:
         //- Verlet skin [m]
         scalar skin_;
 
-        //- Impact speed of the Hertz time report [m/s]
-        scalar characteristicVelocity_;
-
-        //- Has the time step been checked against the Rayleigh step?
-        mutable bool timeStepChecked_;
+        //- The time-step check (Rayleigh, Hertz, bonds)
+        timeStepCheck timeStep_;
 
         //- Material index of new grains
         label particleMaterial_;
@@ -238,22 +236,7 @@ private:
         bool frozenAll_;
 
 
-        // Particle storage (structure of arrays)
-
-            DynamicList<label> id_;
-            DynamicList<label> origId_;
-            DynamicList<label> material_;
-            DynamicList<scalar> d_;
-            DynamicList<scalar> rho_;
-            DynamicList<scalar> mass_;
-            DynamicList<scalar> invMass_;
-            DynamicList<scalar> invInertia_;
-            DynamicList<vector> x_;
-            DynamicList<vector> v_;
-            DynamicList<vector> omega_;
-            DynamicList<vector> f_;
-            DynamicList<vector> torque_;
-            DynamicList<bool> frozen_;
+        // Particle storage: the fields of demGrains (x_, v_, ...)
 
             //- Next unused id
             label nextId_;
@@ -269,29 +252,21 @@ private:
 
         // Contact search
 
-            DynamicList<pairEntry> pairs_;
-            DynamicList<wallEntry> wallPairs_;
-            vectorField x0_;
-            bool listValid_;
+            //- The neighbour lists
+            neighbourList neighbours_;
+
+            //- Its grain pairs and grain-wall pairs
+            DynamicList<pairEntry>& pairs_;
+            DynamicList<wallEntry>& wallPairs_;
+
+            //- Are the forces those of the current state?
             bool forcesValid_;
-            scalarList wallTravel0_;
-            label nRebuilds_;
-            labelList cellHead_;
-            labelList cellNext_;
 
 
         // Removal
 
-            bool removalBounds_;
-            boundBox removalBox_;
-            bool removalDownstream_;
-            vector removalOrigin_;
-            vector removalDirection_;
-            scalar removalDistance_;
+            grainRemoval removal_;
             label initialCount_;
-            label nRemoved_;
-            scalar removedMass_;
-            autoPtr<OFstream> removalFilePtr_;
 
 
         // Diagnostics
@@ -329,9 +304,6 @@ private:
 
 
     // Private Member Functions
-
-        //- Derived per-particle quantities of particle i
-        void setDerived(const label i);
 
         //- Append a particle (storage only)
         void append
@@ -457,6 +429,9 @@ public:
             const UList<label>& origId() const { return origId_; }
             const UList<label>& id() const { return id_; }
 
+            //- The per-grain storage
+            const demGrains& grains() const { return *this; }
+
             //- Contact force + gravity of the last step [N]
             const UList<vector>& force() const { return f_; }
 
@@ -518,16 +493,16 @@ public:
             label nWallContacts() const { return nWallContacts_; }
 
             //- Grains removed since the start (of this run or restart)
-            label nRemoved() const { return nRemoved_; }
+            label nRemoved() const { return removal_.nRemoved(); }
 
             //- Mass of the removed grains [kg]
-            scalar removedMass() const { return removedMass_; }
+            scalar removedMass() const { return removal_.removedMass(); }
 
             //- Grains in the cloud at the start plus those added since
             label initialCount() const { return initialCount_; }
 
             //- Neighbour list rebuilds so far
-            label nRebuilds() const { return nRebuilds_; }
+            label nRebuilds() const { return neighbours_.nRebuilds(); }
 
             //- Intact bonds now
             label nBonds() const;

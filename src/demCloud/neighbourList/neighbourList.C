@@ -1,0 +1,340 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "neighbourList.H"
+#include "demWalls.H"
+#include "boundBox.H"
+#include <algorithm>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::neighbourList::neighbourList()
+:
+    pairs_(),
+    wallPairs_(),
+    x0_(),
+    wallTravel0_(),
+    valid_(false),
+    nRebuilds_(0),
+    cellHead_(),
+    cellNext_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::neighbourList::build
+(
+    const UList<vector>& x,
+    const UList<scalar>& d,
+    const UList<bool>& frozen,
+    const labelUList& movingGrains,
+    const demWalls& walls,
+    const scalar skin
+)
+{
+    const label n = x.size();
+    ++nRebuilds_;
+    DynamicList<pairEntry> newPairs(max(pairs_.size(), 8*n));
+    DynamicList<wallEntry> newWalls(max(wallPairs_.size(), n));
+
+    if (n > 0)
+    {
+        // Grid over the bounding box of the particles
+        scalar dMax = 0;
+        boundBox bb(x[0], x[0]);
+        forAll(x, i)
+        {
+            bb.add(x[i]);
+            dMax = max(dMax, d[i]);
+        }
+        scalar h = dMax + skin;
+        const vector span(bb.span());
+        label nx, ny, nz;
+        for (;;)
+        {
+            nx = max(label(1), label(span.x()/h) + 1);
+            ny = max(label(1), label(span.y()/h) + 1);
+            nz = max(label(1), label(span.z()/h) + 1);
+            // Bound the memory and the clearing cost for sparse clouds
+            if (scalar(nx)*ny*nz <= 8.0*n + 64)
+            {
+                break;
+            }
+            h *= 1.25;
+        }
+        const label nCells = nx*ny*nz;
+        cellHead_.setSize(nCells);
+        cellHead_ = -1;
+        cellNext_.setSize(n);
+
+        const point& lo = bb.min();
+        labelList cellOf(n);
+        // Insert in reverse so that each cell's list runs in ascending i
+        for (label i = n - 1; i >= 0; --i)
+        {
+            const vector r(x[i] - lo);
+            const label ix = min(nx - 1, label(r.x()/h));
+            const label iy = min(ny - 1, label(r.y()/h));
+            const label iz = min(nz - 1, label(r.z()/h));
+            const label c = (ix*ny + iy)*nz + iz;
+            cellOf[i] = c;
+            cellNext_[i] = cellHead_[c];
+            cellHead_[c] = i;
+        }
+
+        // Frozen pairs are skipped unless one grain has a prescribed motion
+        std::vector<char> moving(size_t(n), 0);
+        for (const label i : movingGrains)
+        {
+            moving[i] = 1;
+        }
+
+        DynamicList<label> cand(64);
+        for (label i = 0; i < n; ++i)
+        {
+            const label c = cellOf[i];
+            const label iz = c % nz;
+            const label iy = (c/nz) % ny;
+            const label ix = c/(ny*nz);
+            const scalar Ri = 0.5*d[i];
+            cand.clear();
+            for (label ax = max(ix - 1, label(0)); ax <= min(ix + 1, nx - 1); ++ax)
+            for (label ay = max(iy - 1, label(0)); ay <= min(iy + 1, ny - 1); ++ay)
+            for (label az = max(iz - 1, label(0)); az <= min(iz + 1, nz - 1); ++az)
+            {
+                for
+                (
+                    label j = cellHead_[(ax*ny + ay)*nz + az];
+                    j >= 0;
+                    j = cellNext_[j]
+                )
+                {
+                    if
+                    (
+                        j <= i
+                     || (frozen[i] && frozen[j] && !moving[i] && !moving[j])
+                    )
+                    {
+                        continue;
+                    }
+                    const scalar cut = Ri + 0.5*d[j] + skin;
+                    if (magSqr(x[i] - x[j]) < cut*cut)
+                    {
+                        cand.append(j);
+                    }
+                }
+            }
+            std::sort(cand.begin(), cand.end());
+            for (const label j : cand)
+            {
+                pairEntry p;
+                p.i = i;
+                p.j = j;
+                newPairs.append(p);
+            }
+        }
+
+        // Walls: every element within reach
+        const UList<demWalls::element>& elems = walls.elements();
+        forAll(x, i)
+        {
+            if (frozen[i])
+            {
+                continue;
+            }
+            const scalar reach = 0.5*d[i] + skin;
+            vector wp, wn;
+            bool interior;
+            forAll(elems, w)
+            {
+                if (walls.near(elems[w], x[i], reach, wp, wn, interior))
+                {
+                    wallEntry e;
+                    e.i = i;
+                    e.w = w;
+                    newWalls.append(e);
+                }
+            }
+        }
+    }
+
+    // Carry the history over: both lists are sorted by (i, j)
+    {
+        std::vector<char> carried(size_t(pairs_.size()), 0);
+        label k = 0;
+        for (pairEntry& p : newPairs)
+        {
+            while
+            (
+                k < pairs_.size()
+             && (pairs_[k].i < p.i || (pairs_[k].i == p.i && pairs_[k].j < p.j))
+            )
+            {
+                ++k;
+            }
+            if (k < pairs_.size() && pairs_[k].i == p.i && pairs_[k].j == p.j)
+            {
+                p.history = pairs_[k].history;
+                carried[k] = 1;
+            }
+        }
+
+        // An intact bond stays in the list beyond the skin (a parallel
+        // bond holds across a gap)
+        const label nNew = newPairs.size();
+        forAll(pairs_, q)
+        {
+            if
+            (
+                !carried[q]
+             && pairs_[q].history.bond == contactHistory::bondState::intact
+             && pairs_[q].i < n && pairs_[q].j < n
+            )
+            {
+                newPairs.append(pairs_[q]);
+            }
+        }
+        if (newPairs.size() > nNew)
+        {
+            std::sort
+            (
+                newPairs.begin(),
+                newPairs.end(),
+                [](const pairEntry& a, const pairEntry& b)
+                {
+                    return a.i < b.i || (a.i == b.i && a.j < b.j);
+                }
+            );
+        }
+    }
+    {
+        label k = 0;
+        for (wallEntry& p : newWalls)
+        {
+            while
+            (
+                k < wallPairs_.size()
+             && (
+                    wallPairs_[k].i < p.i
+                 || (wallPairs_[k].i == p.i && wallPairs_[k].w < p.w)
+                )
+            )
+            {
+                ++k;
+            }
+            if
+            (
+                k < wallPairs_.size()
+             && wallPairs_[k].i == p.i && wallPairs_[k].w == p.w
+            )
+            {
+                p.history = wallPairs_[k].history;
+            }
+        }
+    }
+
+    pairs_.transfer(newPairs);
+    wallPairs_.transfer(newWalls);
+
+    x0_ = x;
+    wallTravel0_.setSize(walls.names().size());
+    forAll(wallTravel0_, walli)
+    {
+        wallTravel0_[walli] = walls.travelled(walli);
+    }
+    valid_ = true;
+}
+
+
+bool Foam::neighbourList::needRebuild
+(
+    const UList<vector>& x,
+    const demWalls& walls,
+    const scalar skin
+) const
+{
+    if (!valid_ || x0_.size() != x.size())
+    {
+        return true;
+    }
+    const scalar lim = sqr(0.5*skin);
+    forAll(x, i)
+    {
+        if (magSqr(x[i] - x0_[i]) > lim)
+        {
+            return true;
+        }
+    }
+    forAll(wallTravel0_, walli)
+    {
+        if (mag(walls.travelled(walli) - wallTravel0_[walli]) > 0.5*skin)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::neighbourList::compact
+(
+    const labelUList& oldToNew,
+    const label nNew
+)
+{
+    const label n = oldToNew.size();
+    if (x0_.size() == n)
+    {
+        forAll(oldToNew, i)
+        {
+            if (oldToNew[i] >= 0)
+            {
+                x0_[oldToNew[i]] = x0_[i];
+            }
+        }
+        x0_.setSize(nNew);
+    }
+
+    // Remap the lists (order preserved: oldToNew is monotone)
+    label np = 0;
+    forAll(pairs_, p)
+    {
+        const label i = oldToNew[pairs_[p].i];
+        const label j = oldToNew[pairs_[p].j];
+        if (i >= 0 && j >= 0)
+        {
+            pairs_[np] = pairs_[p];
+            pairs_[np].i = i;
+            pairs_[np].j = j;
+            ++np;
+        }
+    }
+    pairs_.setSize(np);
+    label nw = 0;
+    forAll(wallPairs_, p)
+    {
+        const label i = oldToNew[wallPairs_[p].i];
+        if (i >= 0)
+        {
+            wallPairs_[nw] = wallPairs_[p];
+            wallPairs_[nw].i = i;
+            ++nw;
+        }
+    }
+    wallPairs_.setSize(nw);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::neighbourList
+
+Group
+    grpDemCloud
+
+Description
+    The grain-grain and grain-wall neighbour lists of demCloud, with their
+    contact history: linked cells and a Verlet skin.
+
+    Build: a uniform grid of cells of size d_max + skin over the grains'
+    bounding box (enlarged by 1.25 until it has at most 8 n + 64 cells,
+    which bounds the memory of a sparse cloud); the pair list holds every
+    pair closer than R_i + R_j + skin, except pairs of two frozen grains
+    neither of which has a prescribed motion; the wall list every (grain,
+    wall element) within R_i + skin of a non-frozen grain. The lists are
+    ordered by (i, j) (ids increase along the storage), so the contact
+    history is carried over a rebuild by a linear merge, and the order of
+    the force summation does not depend on when the list was built (a
+    restart reproduces an uninterrupted run bitwise). An intact bond stays
+    in the list whatever the distance (a parallel bond holds across a gap).
+
+    Rebuild (needRebuild): when a grain has moved, or a wall travelled,
+    more than skin/2 since the last build, or after invalidate().
+
+SourceFiles
+    neighbourList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef neighbourList_H
+#define neighbourList_H
+
+#include "DynamicList.H"
+#include "vectorField.H"
+#include "scalarList.H"
+#include "contactHistory.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class demWalls;
+
+/*---------------------------------------------------------------------------*\
+                        Class neighbourList Declaration
+\*---------------------------------------------------------------------------*/
+
+class neighbourList
+{
+public:
+
+    // Public Data Types
+
+        //- A grain pair with its history
+        struct pairEntry
+        {
+            label i;
+            label j;
+            contactHistory history;
+        };
+
+        //- A grain-wall element pair with its history
+        struct wallEntry
+        {
+            label i;
+            label w;
+            contactHistory history;
+        };
+
+
+private:
+
+    // Private Data
+
+        //- The grain pairs, ordered by (i, j)
+        DynamicList<pairEntry> pairs_;
+
+        //- The grain-wall pairs, ordered by (i, w)
+        DynamicList<wallEntry> wallPairs_;
+
+        //- Grain positions at the last build
+        vectorField x0_;
+
+        //- Wall travels at the last build
+        scalarList wallTravel0_;
+
+        //- Are the lists valid?
+        bool valid_;
+
+        //- Builds so far
+        label nRebuilds_;
+
+        //- Linked cells: first grain of each cell, next grain of a grain
+        labelList cellHead_;
+        labelList cellNext_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct empty (invalid)
+        neighbourList();
+
+
+    // Member Functions
+
+        //- The grain pairs
+        DynamicList<pairEntry>& pairs() { return pairs_; }
+        const DynamicList<pairEntry>& pairs() const { return pairs_; }
+
+        //- The grain-wall pairs
+        DynamicList<wallEntry>& wallPairs() { return wallPairs_; }
+        const DynamicList<wallEntry>& wallPairs() const { return wallPairs_; }
+
+        //- Builds so far
+        label nRebuilds() const { return nRebuilds_; }
+
+        //- Are the lists valid?
+        bool valid() const { return valid_; }
+
+        //- Mark the lists for a rebuild
+        void invalidate() { valid_ = false; }
+
+        //- Rebuild the lists, carrying the history over (moving: the
+        //  grains with a prescribed motion)
+        void build
+        (
+            const UList<vector>& x,
+            const UList<scalar>& d,
+            const UList<bool>& frozen,
+            const labelUList& moving,
+            const demWalls& walls,
+            const scalar skin
+        );
+
+        //- Has a grain moved (or a wall travelled) more than skin/2
+        //  since the last build, or are the lists invalid?
+        bool needRebuild
+        (
+            const UList<vector>& x,
+            const demWalls& walls,
+            const scalar skin
+        ) const;
+
+        //- After the storage's compaction from n grains: drop the pairs
+        //  of removed grains, renumber the others (oldToNew, -1: removed;
+        //  monotone, so the order is kept)
+        void compact(const labelUList& oldToNew, const label nNew);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

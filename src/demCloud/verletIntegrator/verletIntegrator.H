@@ -1,0 +1,107 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Class
+    Foam::verletIntegrator
+
+Group
+    grpDemCloud
+
+Description
+    The velocity-Verlet step of demCloud (as LIGGGHTS 'fix nve/sphere'):
+    \f[
+        v^{n+1/2} = v^n + \frac{\Delta t}{2 m}(F^n + F_f + D^{n+1/2}),\quad
+        x^{n+1} = x^n + \Delta t\, v^{n+1/2}
+    \f]
+    forces at x^{n+1} with v^{n+1/2}, then the second half kick; the same
+    for the angular velocity with I = m d^2/10. The drag D = K (U_f - v)
+    is implicit in each half kick (v is the velocity at the end of the
+    half kick), so any K is stable and the impulse the fluid gives,
+    h (K (U_f - v) + F_f) per half kick of length h, is known exactly.
+    Frozen grains are not integrated.
+
+    One function, halfKick, is both half kicks: the first with the drift
+    (x += dt v), the second without.
+
+SourceFiles
+    verletIntegrator.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef verletIntegrator_H
+#define verletIntegrator_H
+
+#include "demGrains.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class verletIntegrator Declaration
+\*---------------------------------------------------------------------------*/
+
+class verletIntegrator
+{
+    // Private Member Functions
+
+        //- The half kick, with or without the drift
+        template<bool Drift>
+        static void kick
+        (
+            demGrains& g,
+            const scalar dt,
+            const UList<vector>& Uf,
+            const UList<scalar>& K,
+            const UList<vector>& Ff,
+            UList<vector>& impulse
+        );
+
+
+public:
+
+    // Member Functions
+
+        //- Half kick over dt/2 of the non-frozen grains of g (fluid
+        //  velocity Uf, drag coefficient K [kg/s], fluid force Ff [N];
+        //  the fluid's impulse [N s] added to impulse), then, if drift,
+        //  the drift x += dt v
+        static void halfKick
+        (
+            demGrains& g,
+            const scalar dt,
+            const UList<vector>& Uf,
+            const UList<scalar>& K,
+            const UList<vector>& Ff,
+            UList<vector>& impulse,
+            const bool drift
+        );
+
+        //- The drift of the grains moved (prescribed motion)
+        static void drift
+        (
+            demGrains& g,
+            const scalar dt,
+            const labelUList& moved
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
