@@ -15,6 +15,7 @@ License
 #include "grainStorage.H"
 #include "UIndirectList.H"
 #include "OStringStream.H"
+#include "OSspecific.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //

@@ -45,6 +45,9 @@ Usage
         what     | name of a value in the error messages        | "a value"
     \endtable
 
+    Include grainStorage.H, not this file (it defines the templates once
+    grainStorage is complete).
+
 SourceFiles
     grainField.C
 
@@ -254,12 +257,6 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-#ifdef NoRepository
-    #include "grainField.C"
-#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

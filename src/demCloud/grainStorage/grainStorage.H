@@ -200,6 +200,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #ifdef NoRepository
+    #include "grainField.C"
     #include "grainStorageTemplates.C"
 #endif
 
