@@ -54,15 +54,20 @@ Foam::IOobject propertiesIO
 }
 
 
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
 // Entry KEY of DICT (DEFLT if absent), stopped with a FatalIOError naming
 // the entry, its value, the range and the file unless it is >= MINVAL
 // (> MINVAL if STRICT)
-Foam::scalar checkedEntry
+Foam::scalar Foam::demCloud::checkedEntry
 (
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::scalar deflt,
-    const Foam::scalar minVal,
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar minVal,
     const bool strict,
     const char* what
 )
@@ -79,10 +84,6 @@ Foam::scalar checkedEntry
     return value;
 }
 
-} // End anonymous namespace
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::demCloud::append
 (
@@ -194,62 +195,6 @@ void Foam::demCloud::removeParticles()
     }
     compact(keep);
     removal_.record(time_, name_, demTime_, count, mass, size());
-}
-
-
-void Foam::demCloud::readInitialParticles(const fileName& file)
-{
-    IFstream is(file);
-    if (!is.good())
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'initialParticles': cannot open " << file
-            << exit(FatalIOError);
-    }
-    // Quartz, 2650 kg/m3 (CRC Handbook of Chemistry and Physics)
-    const scalar rhoDefault =
-        checkedEntry(dict_, "density", 2650, 0, true, "the grain density [kg/m3]");
-    string line;
-    label lineNo = 0;
-    while (is.getLine(line))
-    {
-        ++lineNo;
-        const auto hash = line.find('#');
-        if (hash != string::npos)
-        {
-            line.resize(hash);
-        }
-        std::istringstream ls(line);
-        scalar x, y, z, d;
-        if (!(ls >> x))
-        {
-            continue;
-        }
-        if (!(ls >> y >> z >> d) || d <= 0)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry 'initialParticles': " << file << " line " << lineNo
-                << ": expected 'x y z d [rho] [Ux Uy Uz]' with d > 0"
-                << exit(FatalIOError);
-        }
-        scalar rho = rhoDefault;
-        if (ls >> rho && !(rho > 0))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry 'initialParticles': " << file << " line " << lineNo
-                << ": density rho = " << rho << " must be > 0"
-                << exit(FatalIOError);
-        }
-        else if (!ls)
-        {
-            // no density column: the default
-            rho = rhoDefault;
-        }
-        vector U(Zero);
-        ls >> U.x() >> U.y() >> U.z();
-        const label i = addParticle(vector(x, y, z), d, rho);
-        v_[i] = U;
-    }
 }
 
 
@@ -485,20 +430,6 @@ Foam::label Foam::demCloud::cement()
 }
 
 
-Foam::label Foam::demCloud::nBonds() const
-{
-    label n = 0;
-    for (const pairEntry& p : pairs_)
-    {
-        if (p.history.bond == contactHistory::bondState::intact)
-        {
-            ++n;
-        }
-    }
-    return n;
-}
-
-
 Foam::labelList Foam::demCloud::applyPrescribedMotion()
 {
     if (!motion_.valid())
@@ -620,56 +551,6 @@ void Foam::demCloud::evolve(const label nSubSteps)
     }
 }
 
-
-Foam::scalar Foam::demCloud::coordinationNumber(const bool withWalls) const
-{
-    const label n = size();
-    if (n == 0)
-    {
-        return 0;
-    }
-    label nc = 0;
-    for (const pairEntry& p : pairs_)
-    {
-        const scalar r = mag(x_[p.i] - x_[p.j]);
-        if (r < 0.5*(d_[p.i] + d_[p.j]))
-        {
-            nc += 2;
-        }
-    }
-    if (withWalls)
-    {
-        const UList<demWalls::element>& elems = walls_.elements();
-        for (const wallEntry& p : wallPairs_)
-        {
-            vector wp, wn;
-            bool interior;
-            if
-            (
-                walls_.near
-                (
-                    elems[p.w], x_[p.i], 0.5*d_[p.i], wp, wn, interior
-                )
-            )
-            {
-                ++nc;
-            }
-        }
-    }
-    return scalar(nc)/n;
-}
-
-
-Foam::scalar Foam::demCloud::kineticEnergy() const
-{
-    scalar E = 0;
-    forAll(x_, i)
-    {
-        E += 0.5*mass_[i]*magSqr(v_[i])
-           + 0.5/invInertia_[i]*magSqr(omega_[i]);
-    }
-    return E;
-}
 
 
 // ************************************************************************* //

@@ -12,6 +12,9 @@ License
 Class
     Foam::demCloud
 
+    (Over 500 lines: the interface the solver, the coupling, the function
+    objects, the utilities and the tests use, with its Usage table.)
+
 Group
     grpDemCloud
 
@@ -24,34 +27,12 @@ Description
     in 'coordinates' geometry, as foamToVTK and ParaView read it, with the
     per-grain fields and the exact restart data; see demCloudIO.C).
 
-    Contact search: a uniform grid of cells of size d_max + skin over the
-    particles' bounding box; the pair list holds every pair closer than
-    R_i + R_j + skin and is rebuilt when a particle has moved more than
-    skin/2 since the last build. The pair list is ordered by (id_i, id_j)
-    (ids increase along the storage), so the contact history (tangential
-    spring, rolling spring, bond state) is carried over a rebuild by a
-    linear merge, and the order of the force summation does not depend on
-    when the list was built (a restart reproduces an uninterrupted run
-    bitwise).
-
-    Integration (velocity Verlet, as LIGGGHTS 'fix nve/sphere'):
-    \f[
-        v^{n+1/2} = v^n + \frac{\Delta t}{2 m}(F^n + F_f + D^{n+1/2}),\quad
-        x^{n+1} = x^n + \Delta t\, v^{n+1/2}
-    \f]
-    forces at x^{n+1} with v^{n+1/2}, then the second half kick; the same
-    for the angular velocity with I = m d^2/10. The drag
-    D = K (U_f - v) is implicit in each half kick (v is the velocity at the
-    end of the half kick), so any K is stable and the impulse the fluid
-    gives is known exactly.
-
-    Time step: the Rayleigh time of each particle material,
-    \f[
-        T_R = \frac{\pi R_{min} \sqrt{\rho/G}}{0.1631\nu + 0.8766}
-    \f]
-    warning above 0.2 T_R, FatalIOError above T_R unless forceTimeStep.
-    The Hertz contact time at 'characteristicVelocity' (Johnson 1985,
-    t_c = 2.8683 (m*^2/(R* E*^2 v))^{1/5}) is reported too.
+    Contact search: neighbourList (linked cells, Verlet skin, the pair
+    lists ordered by id so that a restart reproduces an uninterrupted run
+    bitwise). Integration: verletIntegrator (velocity Verlet, implicit
+    drag). Time step: timeStepCheck (Rayleigh, Hertz and bond limits).
+    Removal: grainRemoval. Per-grain storage: demGrains (grainStorage,
+    one field registry).
 
     Coupling interface (for efaDemFoam; all per-particle arrays are in
     storage order, i = 0 .. size()-1, and change order only when grains are
@@ -141,7 +122,9 @@ SourceFiles
     demCloud.C
     demCloudForces.C
     demCloudIO.C
+    demCloudRead.C
     demCloudOpenFOAMCloud.C
+    demCloudDiagnostics.C
     demCloudStartChecks.C
     demCloudBonds.C
 
@@ -304,6 +287,19 @@ private:
 
 
     // Private Member Functions
+
+        //- Entry key of dict (deflt if absent), FatalIOError naming the
+        //  entry, its value, the range and the file unless >= minVal
+        //  (> minVal if strict)
+        static scalar checkedEntry
+        (
+            const dictionary& dict,
+            const word& key,
+            const scalar deflt,
+            const scalar minVal,
+            const bool strict,
+            const char* what
+        );
 
         //- Append a particle (storage only)
         void append

@@ -24,6 +24,7 @@ Description
 #include "demGrains.H"
 #include "grainStorage.H"
 #include "Time.H"
+#include "mathematicalConstants.H"
 #include "OSspecific.H"
 #include "../cloud/scratchTime.H"
 #include <cmath>
@@ -168,7 +169,13 @@ TEST(grainStorage, partsAppendedAndSortedById)
         EXPECT_EQ(all.indexOf(i), i);
         // m = rho pi d^3/6
         const scalar d = 1e-3*(1 + i);
-        EXPECT_NEAR(all.mass_[i], 2650*constant::mathematical::pi*d*d*d/6, 1e-12*all.mass_[i]);
+        // (the same formula: 1e-12 relative allows another rounding)
+        EXPECT_NEAR
+        (
+            all.mass_[i],
+            2650*constant::mathematical::pi*d*d*d/6,
+            1e-12*all.mass_[i]
+        );
     }
     EXPECT_EQ(all.indexOf(17), -1);
 }

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Description
+    demCloud's diagnostics: bonds, coordination number, kinetic energy.
+
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::demCloud::nBonds() const
+{
+    label n = 0;
+    for (const pairEntry& p : pairs_)
+    {
+        if (p.history.bond == contactHistory::bondState::intact)
+        {
+            ++n;
+        }
+    }
+    return n;
+}
+
+
+
+Foam::scalar Foam::demCloud::coordinationNumber(const bool withWalls) const
+{
+    const label n = size();
+    if (n == 0)
+    {
+        return 0;
+    }
+    label nc = 0;
+    for (const pairEntry& p : pairs_)
+    {
+        const scalar r = mag(x_[p.i] - x_[p.j]);
+        if (r < 0.5*(d_[p.i] + d_[p.j]))
+        {
+            nc += 2;
+        }
+    }
+    if (withWalls)
+    {
+        const UList<demWalls::element>& elems = walls_.elements();
+        for (const wallEntry& p : wallPairs_)
+        {
+            vector wp, wn;
+            bool interior;
+            if
+            (
+                walls_.near
+                (
+                    elems[p.w], x_[p.i], 0.5*d_[p.i], wp, wn, interior
+                )
+            )
+            {
+                ++nc;
+            }
+        }
+    }
+    return scalar(nc)/n;
+}
+
+
+Foam::scalar Foam::demCloud::kineticEnergy() const
+{
+    scalar E = 0;
+    forAll(x_, i)
+    {
+        E += 0.5*mass_[i]*magSqr(v_[i])
+           + 0.5/invInertia_[i]*magSqr(omega_[i]);
+    }
+    return E;
+}
+
+
+
+// ************************************************************************* //
