@@ -28,6 +28,7 @@ Description
 #include "OSspecific.H"
 #include "../cloud/scratchTime.H"
 #include <cmath>
+#include <limits>
 
 #undef Log
 #include <gtest/gtest.h>
@@ -260,16 +261,32 @@ TEST(grainStorage, badFilesAreFatal)
         EXPECT_THROW(r.readGrains(runTime, dir), Foam::error);
     }
 
-    // a NaN in a vector field, a non-positive positive field
+    // a NaN in a vector field: in the file (the parser or the check
+    // refuses it), and in a storage read from good files (the check)
     rewrite();
     List<vector> b(g.b_);
     b[2].y() = std::nan("");
     grainStorage::writeList(runTime, "0", local, "b", b);
     {
         testGrains r;
+        EXPECT_THROW
+        (
+            {
+                r.readGrains(runTime, dir);
+                r.checkGrains(dir, 3, "the test");
+            },
+            Foam::error
+        );
+    }
+    rewrite();
+    {
+        testGrains r;
         r.readGrains(runTime, dir);
+        r.b_[2].z() = std::numeric_limits<scalar>::infinity();
         EXPECT_THROW(r.checkGrains(dir, 3, "the test"), Foam::error);
     }
+
+    // a non-positive value of a positive field
     rewrite();
     List<scalar> a(g.a_);
     a[1] = 0;
