@@ -9,6 +9,12 @@ License
     This file is part of efaDemFoam, distributed under the terms of the GNU
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
+Description
+    demCloud's constructor (its settings), evolve and the edits of the
+    cloud. (About 550 lines: what is left once the storage, neighbour
+    list, integrator, removal and time-step check are their own classes;
+    evolve is one DEM step loop, kept whole.)
+
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"

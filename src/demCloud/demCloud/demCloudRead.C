@@ -13,7 +13,9 @@ Description
     demCloud's restart read (readCloud: which cloud of a serial or
     decomposed case is read, the gathering of the processors' parts, the
     checks, the state and the contact history; the files are described
-    in demCloudIO.C) and the initialParticles table.
+    in demCloudIO.C) and the initialParticles table. (About 550 lines:
+    readCloud chooses among the five sources of a serial or decomposed
+    cloud, one decision kept in one function.)
 
 \*---------------------------------------------------------------------------*/
 
