@@ -51,6 +51,7 @@ void Foam::timeStepCheck::check
     const UList<bool>& frozen = grains.frozen_;
     const label nGrains = grains.size();
 
+    checked_ = true;
     if (nGrains == 0)
     {
         return;
