@@ -12,6 +12,9 @@ License
 Class
     Foam::demCloud
 
+    (Over 500 lines: the interface the solver, the coupling, the function
+    objects, the utilities and the tests use, with its Usage table.)
+
 Group
     grpDemCloud
 
@@ -24,34 +27,12 @@ Description
     in 'coordinates' geometry, as foamToVTK and ParaView read it, with the
     per-grain fields and the exact restart data; see demCloudIO.C).
 
-    Contact search: a uniform grid of cells of size d_max + skin over the
-    particles' bounding box; the pair list holds every pair closer than
-    R_i + R_j + skin and is rebuilt when a particle has moved more than
-    skin/2 since the last build. The pair list is ordered by (id_i, id_j)
-    (ids increase along the storage), so the contact history (tangential
-    spring, rolling spring, bond state) is carried over a rebuild by a
-    linear merge, and the order of the force summation does not depend on
-    when the list was built (a restart reproduces an uninterrupted run
-    bitwise).
-
-    Integration (velocity Verlet, as LIGGGHTS 'fix nve/sphere'):
-    \f[
-        v^{n+1/2} = v^n + \frac{\Delta t}{2 m}(F^n + F_f + D^{n+1/2}),\quad
-        x^{n+1} = x^n + \Delta t\, v^{n+1/2}
-    \f]
-    forces at x^{n+1} with v^{n+1/2}, then the second half kick; the same
-    for the angular velocity with I = m d^2/10. The drag
-    D = K (U_f - v) is implicit in each half kick (v is the velocity at the
-    end of the half kick), so any K is stable and the impulse the fluid
-    gives is known exactly.
-
-    Time step: the Rayleigh time of each particle material,
-    \f[
-        T_R = \frac{\pi R_{min} \sqrt{\rho/G}}{0.1631\nu + 0.8766}
-    \f]
-    warning above 0.2 T_R, FatalIOError above T_R unless forceTimeStep.
-    The Hertz contact time at 'characteristicVelocity' (Johnson 1985,
-    t_c = 2.8683 (m*^2/(R* E*^2 v))^{1/5}) is reported too.
+    Contact search: neighbourList (linked cells, Verlet skin, the pair
+    lists ordered by id so that a restart reproduces an uninterrupted run
+    bitwise). Integration: verletIntegrator (velocity Verlet, implicit
+    drag). Time step: timeStepCheck (Rayleigh, Hertz and bond limits).
+    Removal: grainRemoval. Per-grain storage: demGrains (grainStorage,
+    one field registry).
 
     Coupling interface (for efaDemFoam; all per-particle arrays are in
     storage order, i = 0 .. size()-1, and change order only when grains are
@@ -131,10 +112,20 @@ Usage
     stability limit 2/omega_max unless forceTimeStep, a warning below 20
     steps per bond period 2 pi/omega_max.
 
+    The parts of the cloud are classes of their own: demGrains (the
+    per-grain storage, one field registry, grainStorage), neighbourList
+    (linked cells + Verlet skin), verletIntegrator (the half kick),
+    grainRemoval (removal criteria, postProcessing/<name>Removal) and
+    timeStepCheck (Rayleigh, Hertz, bond limits).
+
 SourceFiles
     demCloud.C
     demCloudForces.C
     demCloudIO.C
+    demCloudRead.C
+    demCloudOpenFOAMCloud.C
+    demCloudDiagnostics.C
+    demCloudStartChecks.C
     demCloudBonds.C
 
 \*---------------------------------------------------------------------------*/
@@ -146,12 +137,14 @@ SourceFiles
 #include "regIOobject.H"
 #include "DynamicList.H"
 #include "vectorField.H"
-#include "boundBox.H"
-#include "OFstream.H"
 #include "contactLaw.H"
 #include "contactHistory.H"
 #include "demWalls.H"
 #include "prescribedMotion.H"
+#include "demGrains.H"
+#include "neighbourList.H"
+#include "grainRemoval.H"
+#include "timeStepCheck.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -167,27 +160,18 @@ class polyMesh;
 
 class demCloud
 :
-    public regIOobject
+    public regIOobject,
+    protected demGrains
 {
 public:
 
     // Public Data Types
 
         //- A particle pair of the neighbour list with its history
-        struct pairEntry
-        {
-            label i;
-            label j;
-            contactHistory history;
-        };
+        typedef neighbourList::pairEntry pairEntry;
 
         //- A particle-wall element pair with its history
-        struct wallEntry
-        {
-            label i;
-            label w;
-            contactHistory history;
-        };
+        typedef neighbourList::wallEntry wallEntry;
 
 
 private:
@@ -218,11 +202,8 @@ private:
         //- Verlet skin [m]
         scalar skin_;
 
-        //- Impact speed of the Hertz time report [m/s]
-        scalar characteristicVelocity_;
-
-        //- Has the time step been checked against the Rayleigh step?
-        mutable bool timeStepChecked_;
+        //- The time-step check (Rayleigh, Hertz, bonds)
+        timeStepCheck timeStep_;
 
         //- Material index of new grains
         label particleMaterial_;
@@ -238,22 +219,7 @@ private:
         bool frozenAll_;
 
 
-        // Particle storage (structure of arrays)
-
-            DynamicList<label> id_;
-            DynamicList<label> origId_;
-            DynamicList<label> material_;
-            DynamicList<scalar> d_;
-            DynamicList<scalar> rho_;
-            DynamicList<scalar> mass_;
-            DynamicList<scalar> invMass_;
-            DynamicList<scalar> invInertia_;
-            DynamicList<vector> x_;
-            DynamicList<vector> v_;
-            DynamicList<vector> omega_;
-            DynamicList<vector> f_;
-            DynamicList<vector> torque_;
-            DynamicList<bool> frozen_;
+        // Particle storage: the fields of demGrains (x_, v_, ...)
 
             //- Next unused id
             label nextId_;
@@ -269,29 +235,21 @@ private:
 
         // Contact search
 
-            DynamicList<pairEntry> pairs_;
-            DynamicList<wallEntry> wallPairs_;
-            vectorField x0_;
-            bool listValid_;
+            //- The neighbour lists
+            neighbourList neighbours_;
+
+            //- Its grain pairs and grain-wall pairs
+            DynamicList<pairEntry>& pairs_;
+            DynamicList<wallEntry>& wallPairs_;
+
+            //- Are the forces those of the current state?
             bool forcesValid_;
-            scalarList wallTravel0_;
-            label nRebuilds_;
-            labelList cellHead_;
-            labelList cellNext_;
 
 
         // Removal
 
-            bool removalBounds_;
-            boundBox removalBox_;
-            bool removalDownstream_;
-            vector removalOrigin_;
-            vector removalDirection_;
-            scalar removalDistance_;
+            grainRemoval removal_;
             label initialCount_;
-            label nRemoved_;
-            scalar removedMass_;
-            autoPtr<OFstream> removalFilePtr_;
 
 
         // Diagnostics
@@ -330,8 +288,18 @@ private:
 
     // Private Member Functions
 
-        //- Derived per-particle quantities of particle i
-        void setDerived(const label i);
+        //- Entry key of dict (deflt if absent), FatalIOError naming the
+        //  entry, its value, the range and the file unless >= minVal
+        //  (> minVal if strict)
+        static scalar checkedEntry
+        (
+            const dictionary& dict,
+            const word& key,
+            const scalar deflt,
+            const scalar minVal,
+            const bool strict,
+            const char* what
+        );
 
         //- Append a particle (storage only)
         void append
@@ -457,6 +425,9 @@ public:
             const UList<label>& origId() const { return origId_; }
             const UList<label>& id() const { return id_; }
 
+            //- The per-grain storage
+            const demGrains& grains() const { return *this; }
+
             //- Contact force + gravity of the last step [N]
             const UList<vector>& force() const { return f_; }
 
@@ -518,16 +489,16 @@ public:
             label nWallContacts() const { return nWallContacts_; }
 
             //- Grains removed since the start (of this run or restart)
-            label nRemoved() const { return nRemoved_; }
+            label nRemoved() const { return removal_.nRemoved(); }
 
             //- Mass of the removed grains [kg]
-            scalar removedMass() const { return removedMass_; }
+            scalar removedMass() const { return removal_.removedMass(); }
 
             //- Grains in the cloud at the start plus those added since
             label initialCount() const { return initialCount_; }
 
             //- Neighbour list rebuilds so far
-            label nRebuilds() const { return nRebuilds_; }
+            label nRebuilds() const { return neighbours_.nRebuilds(); }
 
             //- Intact bonds now
             label nBonds() const;
