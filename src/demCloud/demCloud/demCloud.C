@@ -248,7 +248,7 @@ Foam::demCloud::demCloud
     dict_(propertiesIO(runTime, cloudName, IOobject::NO_READ), dict),
     law_(dict_),
     deltaT_(dict_.getCheck<scalar>("timeStep", scalarMinMax::ge(VSMALL))),
-    g_(dict_.lookupOrDefault<vector>("gravity", vector(0, 0, -9.81))),
+    g_(dict_.getOrDefault<vector>("gravity", vector(0, 0, -9.81))),
     // skin: >= 0 if given (0: the lists are rebuilt at every step); -1
     // marks it absent, replaced by 0.1 d_min once the grains are read
     skin_
@@ -269,7 +269,7 @@ Foam::demCloud::demCloud
     (
         law_.materials().index
         (
-            dict_.lookupOrDefault<word>("particleMaterial", "sand")
+            dict_.getOrDefault<word>("particleMaterial", "sand")
         )
     ),
     walls_

@@ -28,7 +28,7 @@ Description
 void Foam::demCloud::checkOverlaps() const
 {
     const scalar tol =
-        dict_.lookupOrDefault<scalar>("overlapTolerance", 0.01);
+        dict_.getOrDefault<scalar>("overlapTolerance", 0.01);
     // The pair list of a fresh build holds every touching pair
     demCloud& self = const_cast<demCloud&>(*this);
     self.buildLists();

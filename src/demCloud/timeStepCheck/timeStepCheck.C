@@ -95,7 +95,7 @@ void Foam::timeStepCheck::check
         << "1/" << 1/maxHertzFraction << " of the Hertz contact time at "
         << characteristicVelocity_ << " m/s" << endl;
 
-    const bool force = dict.lookupOrDefault<bool>("forceTimeStep", false);
+    const bool force = dict.getOrDefault<bool>("forceTimeStep", false);
     if (deltaT > minRayleigh && !force)
     {
         FatalIOErrorInFunction(dict)
