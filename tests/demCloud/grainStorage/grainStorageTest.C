@@ -26,7 +26,7 @@ Description
 #include "Time.H"
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
-#include "../cloud/scratchTime.H"
+#include "../demCloud/scratchTime.H"
 #include <cmath>
 #include <limits>
 

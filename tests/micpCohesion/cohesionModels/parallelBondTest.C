@@ -17,7 +17,7 @@ Description
     combined tension + bending failure, a rigid rotation leaving the bond
     unloaded, breakage irreversible, and the bond holding across a gap.
     (The same through the DEM cloud and the prescribed-motion grain:
-    tests/demCloud/cloud/parallelBondCloudTest.C.)
+    tests/demCloud/demCloud/parallelBondCloudTest.C.)
 
 \*---------------------------------------------------------------------------*/
 
