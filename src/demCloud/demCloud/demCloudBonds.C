@@ -10,12 +10,14 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Description
-    The restart data of the parallel bonds (cohesionModel parallelBond):
-    the incremental bond forces and moments of the intact bonds, in
-    <time>/uniform/<name>/parallelBondState, keyed by the pair of grain
-    ids (the bond state and strength are in the contact history files of
-    demCloudIO.C). Written with 17 digits, so that a restart reproduces
-    an uninterrupted run bitwise.
+    The restart data of the cohesion model's per-contact state beyond the
+    contact history files (cohesionModel::contactStateName(), e.g.
+    parallelBond: the incremental bond forces and moments of the intact
+    bonds, in <time>/uniform/<name>/parallelBondState), keyed by the pair
+    of grain ids; the model writes and reads its own entries
+    (writeContactState, readContactState). The bond state and strength
+    are in the contact history files of demCloudIO.C. Written with 17
+    digits, so that a restart reproduces an uninterrupted run bitwise.
 
 \*---------------------------------------------------------------------------*/
 
@@ -29,32 +31,28 @@ Description
 
 void Foam::demCloud::writeBondState(const word& instance) const
 {
-    if (law_.cohesion().kind() != cohesionModel::modelKind::parallelBond)
+    const cohesionModel& model = law_.cohesion();
+    const word stateName(model.contactStateName());
+    if (stateName.empty())
     {
         return;
     }
 
     DynamicList<label> ids;
-    DynamicList<scalar> Fn, Mt;
-    DynamicList<vector> Fs, Mb;
+    DynamicList<const contactHistory*> hist;
     for (const pairEntry& p : pairs_)
     {
-        const contactHistory& h = p.history;
-        if (h.bond != contactHistory::bondState::intact)
+        if (model.hasContactState(p.history))
         {
-            continue;
+            ids.append(id_[p.i]);
+            ids.append(id_[p.j]);
+            hist.append(&p.history);
         }
-        ids.append(id_[p.i]);
-        ids.append(id_[p.j]);
-        Fn.append(h.bondNormalForce);
-        Fs.append(h.bondShearForce);
-        Mt.append(h.bondTwistingMoment);
-        Mb.append(h.bondBendingMoment);
     }
 
     const IOobject io
     (
-        "parallelBondState",
+        stateName,
         instance,
         "uniform"/name_,
         time_,
@@ -67,24 +65,23 @@ void Foam::demCloud::writeBondState(const word& instance) const
     os.precision(17);
     io.writeHeader(os, dictionary::typeName);
     os.writeEntry("pairs", ids);
-    os.writeEntry("normalForce", Fn);
-    os.writeEntry("shearForce", Fs);
-    os.writeEntry("twistingMoment", Mt);
-    os.writeEntry("bendingMoment", Mb);
+    model.writeContactState(hist, os);
     IOobject::writeEndDivider(os);
 }
 
 
 void Foam::demCloud::readBondState(const word& instance)
 {
-    if (law_.cohesion().kind() != cohesionModel::modelKind::parallelBond)
+    const cohesionModel& model = law_.cohesion();
+    const word stateName(model.contactStateName());
+    if (stateName.empty())
     {
         return;
     }
 
     const IOobject io
     (
-        "parallelBondState",
+        stateName,
         instance,
         "uniform"/name_,
         time_,
@@ -95,29 +92,22 @@ void Foam::demCloud::readBondState(const word& instance)
     IFstream is(io.objectPath());
     if (!is.good())
     {
-        // Written by another cohesion model: the intact bonds start
-        // stress-free from the state read
+        // Written by another cohesion model: the model's per-contact state
+        // starts from its initial value (intact parallel bonds: stress-free)
         Info<< "demCloud " << name_ << ": no " << io.objectPath()
-            << ": the intact parallel bonds start stress-free" << endl;
+            << ": the " << stateName << " of the contacts starts from its "
+            << "initial value (" << model.type() << ")" << endl;
         return;
     }
     const dictionary dict(is);
     const labelList ids(dict.get<labelList>("pairs"));
-    const scalarList Fn(dict.get<scalarList>("normalForce"));
-    const List<vector> Fs(dict.get<List<vector>>("shearForce"));
-    const scalarList Mt(dict.get<scalarList>("twistingMoment"));
-    const List<vector> Mb(dict.get<List<vector>>("bendingMoment"));
-    const label n = Fn.size();
-    if
-    (
-        ids.size() != 2*n || Fs.size() != n || Mt.size() != n
-     || Mb.size() != n
-    )
+    if (ids.size() % 2)
     {
         FatalIOErrorInFunction(dict)
             << "Inconsistent list sizes in " << io.objectPath()
             << exit(FatalIOError);
     }
+    const label n = ids.size()/2;
 
     // ids increase along the storage, pairs are sorted by (i, j)
     auto indexOf = [&](const label id) -> label
@@ -125,7 +115,7 @@ void Foam::demCloud::readBondState(const word& instance)
         const auto it = std::lower_bound(id_.begin(), id_.end(), id);
         return (it != id_.end() && *it == id) ? label(it - id_.begin()) : -1;
     };
-    label nSet = 0;
+    List<contactHistory*> hist(n, nullptr);
     for (label s = 0; s < n; ++s)
     {
         pairEntry key;
@@ -141,16 +131,12 @@ void Foam::demCloud::readBondState(const word& instance)
         );
         if (it != pairs_.end() && it->i == key.i && it->j == key.j)
         {
-            contactHistory& h = it->history;
-            h.bondNormalForce = Fn[s];
-            h.bondShearForce = Fs[s];
-            h.bondTwistingMoment = Mt[s];
-            h.bondBendingMoment = Mb[s];
-            ++nSet;
+            hist[s] = &it->history;
         }
     }
-    Info<< "demCloud " << name_ << ": read the forces of " << nSet << " of "
-        << n << " parallel bonds" << endl;
+    const label nSet = model.readContactState(dict, hist);
+    Info<< "demCloud " << name_ << ": read the " << stateName << " of "
+        << nSet << " of " << n << " contacts" << endl;
 }
 
 

@@ -11,8 +11,9 @@ License
 
 Description
     The contact force loops of demCloud, compiled once per contact kernel
-    of micpCohesion's contactLaw::visit (switch once per force evaluation,
-    no virtual call in the loops).
+    of micpCohesion's contactLaw::visit: once per combination of built-in
+    models (no virtual call in the loops) and once for the generic kernel
+    of models from user libraries (one virtual call per model per contact).
 
 \*---------------------------------------------------------------------------*/
 
@@ -46,7 +47,8 @@ void Foam::demCloud::forceLoops
         const label j = p.j;
         const vector dx(x_[i] - x_[j]);
         const scalar Rsum = 0.5*(d_[i] + d_[j]);
-        // An intact bond is evaluated across a gap too (parallelBond)
+        // An intact bond is evaluated across a gap too (parallelBond; the
+        // kernel decides: cohesion().bonded(), separate())
         const bool bonded =
             p.history.bond == contactHistory::bondState::intact;
         if (!bonded && magSqr(dx) >= Rsum*Rsum)

@@ -17,13 +17,14 @@ Group
 
 Description
     The complete contact law of one contact, composed at compile time from
-    a normal model, a cohesion model and a rolling model kernel (as
+    a normal (contact) model, a tangential model, a cohesion model and a
+    rolling model kernel (as
     LIGGGHTS composes its contact models), so that the contact loop calls
     it inline, without virtual call. Order as LIGGGHTS' surfacesIntersect:
     \f[
         F_n = k_n d_n - \gamma_n v_n + F_{coh}
     \f]
-    then the history tangential spring (limit mu |F_{n,c}|), then rolling
+    then the tangential model (history spring: limit mu |F_{n,c}|), then rolling
     resistance (limit mu_r R* |F_{n,c}|), where the force of these limits is
     the Hertz + damping force without the cohesion,
     \f[
@@ -37,11 +38,15 @@ Description
     springs, and tells the cohesion model it opened (a cemented bond
     breaks).
 
-    Bond hook (parallel bond, issue 15): a cohesion kernel with the
-    members bonded(h) and bondForce(c, g, dt, h, f) (detected at compile
-    time) adds its bond force and torques in parallel with the contact,
-    last; while bonded(h), a contact with d_n <= 0 evaluates the bond
-    only (the bond holds across a gap). Other kernels are unchanged.
+    Bond in parallel with the contact: every cohesion kernel has
+    bonded(h) and bondForce(c, g, dt, h, f) (cohesionModel::kernelBase: no
+    bond, inline no-ops); the bond force and torques are added last, and
+    while bonded(h) a contact with d_n <= 0 evaluates the bond only (the
+    bond holds across a gap; parallelBond).
+
+    The kernels are the models' inline kernels (contactLaw::visit, one
+    instantiation per combination of built-in models) or, on the generic
+    path, their virtualKernel wrappers (one virtual call per model).
 
 SourceFiles
     contactKernel.H
@@ -51,8 +56,11 @@ SourceFiles
 #ifndef contactKernel_H
 #define contactKernel_H
 
-#include "tangentialHistory.H"
-#include "contactKernelBond.H"    // bond hook (parallel bond, issue 15)
+#include "contactGeometry.H"
+#include "contactHistory.H"
+#include "contactForce.H"
+#include "contactStiffness.H"
+#include "contactPairCoefficients.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,12 +70,19 @@ namespace Foam
 /*---------------------------------------------------------------------------*                        Class contactKernel Declaration
 \*---------------------------------------------------------------------------*/
 
-template<class NormalKernel, class CohesionKernel, class RollingKernel>
+template
+<
+    class NormalKernel,
+    class TangentialKernel,
+    class CohesionKernel,
+    class RollingKernel
+>
 class contactKernel
 {
     // Private Data
 
         NormalKernel normal_;
+        TangentialKernel tangential_;
         CohesionKernel cohesion_;
         RollingKernel rolling_;
 
@@ -80,16 +95,18 @@ public:
 
     // Constructors
 
-        //- Construct from the three model kernels and the limit switch
+        //- Construct from the four model kernels and the limit switch
         contactKernel
         (
             const NormalKernel& normal,
+            const TangentialKernel& tangential,
             const CohesionKernel& cohesion,
             const RollingKernel& rolling,
             const bool tangentialReduce = false
         )
         :
             normal_(normal),
+            tangential_(tangential),
             cohesion_(cohesion),
             rolling_(rolling),
             tangentialReduce_(tangentialReduce)
@@ -116,23 +133,15 @@ public:
         {
             f = contactForce();
 
-            // >>> bond hook: the type tag of the cohesion kernel
-            typedef contactKernelBond::hasBond<CohesionKernel> bondTag;
-            // <<< bond hook
-
             if (g.overlap <= 0)
             {
                 h.resetSprings();
-                // >>> bond hook: an intact bond holds across a gap
-                if (contactKernelBond::bonded(cohesion_, h, bondTag()))
+                // An intact bond holds across a gap
+                if (cohesion_.bonded(h))
                 {
-                    contactKernelBond::addBond
-                    (
-                        cohesion_, c, g, deltaT, h, f, bondTag()
-                    );
+                    cohesion_.bondForce(c, g, deltaT, h, f);
                     return;
                 }
-                // <<< bond hook
                 cohesion_.separate(h);
                 return;
             }
@@ -152,15 +161,11 @@ public:
             // The force that caps friction and rolling (see Description)
             const scalar FnLimit = tangentialReduce_ ? Fn : FnContact;
 
-            tangentialHistory::apply(c, g, k, FnLimit, deltaT, h, f);
+            tangential_.apply(c, g, k, FnLimit, deltaT, h, f);
             rolling_.apply(c, g, k, FnLimit, deltaT, h, f);
 
-            // >>> bond hook: the bond in parallel with the contact
-            contactKernelBond::addBond
-            (
-                cohesion_, c, g, deltaT, h, f, bondTag()
-            );
-            // <<< bond hook
+            // The bond in parallel with the contact
+            cohesion_.bondForce(c, g, deltaT, h, f);
         }
 };
 

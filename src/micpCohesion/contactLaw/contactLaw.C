@@ -22,9 +22,15 @@ Foam::contactLaw::contactLaw(const dictionary& dict)
 :
     materials_(dict),
     contact_(contactModel::New(dict)),
+    tangential_(tangentialModel::New(dict)),
     cohesion_(),
     rolling_(rollingResistanceModel::New(dict)),
-    tangentialReduce_(dict.getOrDefault<bool>("tangentialReduce", false))
+    tangentialReduce_(dict.getOrDefault<bool>("tangentialReduce", false)),
+    contactIndex_(-1),
+    tangentialIndex_(-1),
+    cohesionIndex_(-1),
+    rollingIndex_(-1),
+    builtin_(false)
 {
     Info<< "    tangentialReduce " << Switch(tangentialReduce_)
         << ": friction and rolling limits on the "
@@ -46,6 +52,45 @@ Foam::contactLaw::contactLaw(const dictionary& dict)
         cohesion_ = cohesionModel::New(noneDict);
     }
 
+    // Built-in (inline) or generic path
+    contactIndex_ = modelIndex(*contact_, contactLawModels::contact());
+    tangentialIndex_ =
+        modelIndex(*tangential_, contactLawModels::tangential());
+    cohesionIndex_ = modelIndex(*cohesion_, contactLawModels::cohesion());
+    rollingIndex_ =
+        modelIndex(*rolling_, contactLawModels::rollingResistance());
+
+    builtin_ =
+        contactIndex_ >= 0 && tangentialIndex_ >= 0
+     && cohesionIndex_ >= 0 && rollingIndex_ >= 0;
+
+    if (!builtin_)
+    {
+        Info<< "    contact law: not built-in (compiled inline):";
+        if (contactIndex_ < 0)
+        {
+            Info<< " contactModel " << contact_->type();
+        }
+        if (tangentialIndex_ < 0)
+        {
+            Info<< " tangentialModel " << tangential_->type();
+        }
+        if (cohesionIndex_ < 0)
+        {
+            Info<< " cohesionModel " << cohesion_->type();
+        }
+        if (rollingIndex_ < 0)
+        {
+            Info<< " rollingResistanceModel " << rolling_->type();
+        }
+        Info<< "; every contact goes through the generic kernels (one "
+            << "virtual call per model per contact)" << nl;
+
+        // Fail now, not in the first force evaluation, if a model has no
+        // generic kernel
+        makeGenericKernel();
+    }
+
     // The models' own per-pair coefficients, once
     for (contactPairCoefficients& c : materials_.table())
     {
@@ -55,6 +100,31 @@ Foam::contactLaw::contactLaw(const dictionary& dict)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::contactLaw::genericKernel Foam::contactLaw::makeGenericKernel() const
+{
+    return genericKernel
+    (
+        contactModel::virtualKernel
+        (
+            genericKernelTable<contactModel>::New(*contact_)
+        ),
+        tangentialModel::virtualKernel
+        (
+            genericKernelTable<tangentialModel>::New(*tangential_)
+        ),
+        cohesionModel::virtualKernel
+        (
+            genericKernelTable<cohesionModel>::New(*cohesion_)
+        ),
+        rollingResistanceModel::virtualKernel
+        (
+            genericKernelTable<rollingResistanceModel>::New(*rolling_)
+        ),
+        tangentialReduce_
+    );
+}
+
 
 Foam::autoPtr<Foam::contactEvaluator> Foam::contactLaw::evaluator() const
 {

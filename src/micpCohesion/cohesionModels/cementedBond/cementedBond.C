@@ -21,8 +21,7 @@ namespace Foam
 {
 namespace cohesionModels
 {
-    defineTypeNameAndDebug(cementedBond, 0);
-    addToRunTimeSelectionTable(cohesionModel, cementedBond, dictionary);
+    makeContactLawModel(cohesionModel, cementedBond);
 }
 }
 

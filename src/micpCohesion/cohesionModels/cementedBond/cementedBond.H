@@ -76,6 +76,8 @@ SourceFiles
 #include "contactHistory.H"
 #include "contactPairCoefficients.H"
 
+registerContactLawModel(cohesion, cementedBond)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -108,6 +110,8 @@ public:
 
     //- The inline kernel
     struct kernel
+    :
+        public cohesionModel::kernelBase
     {
         //- Cohesion of unbonded contacts
         healedCohesionType healed;
@@ -181,16 +185,12 @@ public:
 
     // Member Functions
 
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::cementedBond;
-        }
-
         //- The inline kernel
         kernel makeKernel() const
         {
-            return kernel{healed_};
+            kernel k;
+            k.healed = healed_;
+            return k;
         }
 
         //- Mean bond strength [N]

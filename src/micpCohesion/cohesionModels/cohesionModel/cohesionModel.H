@@ -18,13 +18,21 @@ Group
 Description
     Base class of the cohesion models (run-time selectable, entry
     'cohesionModel'): none, sjkr, sjkr2, cementedBond, parallelBond.
-    Selected once per cloud; each derived class hands out a non-virtual inline 'kernel'
-    whose normalForce() returns the (attractive, <= 0) cohesion part of
-    the normal force along e_n, and whose separate() is called when a
-    contact opens (d_n <= 0). A bonding model (bonds() true) also
-    cements touching contacts once (cement(), demCloud::cement); a kernel
-    with bonded()/bondForce() (parallelBond) adds a bond in parallel with
-    the contact (contactKernel).
+    Selected once per cloud; each derived class hands out a non-virtual
+    inline 'kernel' (derived from kernelBase) whose normalForce() returns
+    the (attractive, <= 0) cohesion part of the normal force along e_n,
+    whose separate() is called when a contact opens (d_n <= 0), and whose
+    bonded(h) and bondForce() (kernelBase: no bond) give a bond in parallel
+    with the contact (parallelBond; contactKernel calls them for every
+    model). A bonding model (bonds() true) also cements touching contacts
+    once (cement(), demCloud::cement). A model with per-contact state
+    beyond the contact history files (parallelBond's bond forces) names its
+    restart file (contactStateName()) and writes and reads it
+    (writeContactState, readContactState; demCloudBonds.C).
+
+    A new model: one header with registerContactLawModel(cohesion, <name>)
+    and one .C with makeContactLawModel(cohesionModel, <name>); see
+    contactLawModelList.H.
 
 Usage
     \verbatim
@@ -47,6 +55,8 @@ SourceFiles
 #include "contactGeometry.H"
 #include "contactHistory.H"
 #include "contactPairCoefficients.H"
+#include "contactForce.H"
+#include "contactLawModelList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -60,16 +70,148 @@ class cohesionModel
 {
 public:
 
-    // Public Data Types
+    // Public Classes
 
-        //- The concrete models, for the switch-once kernel dispatch
-        enum class modelKind
+        //- Base of the inline kernels: no bond in parallel with the contact
+        struct kernelBase
         {
-            none,
-            sjkr,
-            sjkr2,
-            cementedBond,
-            parallelBond
+            //- Is there an intact bond in parallel with contact h?
+            inline bool bonded(const contactHistory&) const
+            {
+                return false;
+            }
+
+            //- Update the bond of h and add its force and torques to f
+            inline void bondForce
+            (
+                const contactPairCoefficients&,
+                const contactGeometry&,
+                const scalar,
+                contactHistory&,
+                contactForce&
+            ) const
+            {}
+        };
+
+        //- The kernel of the generic path: one virtual call per contact
+        class genericKernel
+        {
+        public:
+
+            virtual ~genericKernel() = default;
+
+            virtual scalar normalForce
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                contactHistory& h
+            ) const = 0;
+
+            virtual void separate(contactHistory& h) const = 0;
+
+            virtual bool bonded(const contactHistory& h) const = 0;
+
+            virtual void bondForce
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                const scalar deltaT,
+                contactHistory& h,
+                contactForce& f
+            ) const = 0;
+        };
+
+        //- The generic kernel of an inline kernel
+        template<class Kernel>
+        class genericKernelOf
+        :
+            public genericKernel
+        {
+            const Kernel k_;
+
+        public:
+
+            explicit genericKernelOf(const Kernel& k)
+            :
+                k_(k)
+            {}
+
+            virtual scalar normalForce
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                contactHistory& h
+            ) const
+            {
+                return k_.normalForce(c, g, h);
+            }
+
+            virtual void separate(contactHistory& h) const
+            {
+                k_.separate(h);
+            }
+
+            virtual bool bonded(const contactHistory& h) const
+            {
+                return k_.bonded(h);
+            }
+
+            virtual void bondForce
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                const scalar deltaT,
+                contactHistory& h,
+                contactForce& f
+            ) const
+            {
+                k_.bondForce(c, g, deltaT, h, f);
+            }
+        };
+
+        //- A kernel (value) that forwards to a generic kernel
+        class virtualKernel
+        {
+            std::shared_ptr<const genericKernel> k_;
+
+        public:
+
+            explicit virtualKernel(std::shared_ptr<const genericKernel> k)
+            :
+                k_(std::move(k))
+            {}
+
+            inline scalar normalForce
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                contactHistory& h
+            ) const
+            {
+                return k_->normalForce(c, g, h);
+            }
+
+            inline void separate(contactHistory& h) const
+            {
+                k_->separate(h);
+            }
+
+            inline bool bonded(const contactHistory& h) const
+            {
+                return k_->bonded(h);
+            }
+
+            inline void bondForce
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                const scalar deltaT,
+                contactHistory& h,
+                contactForce& f
+            ) const
+            {
+                k_->bondForce(c, g, deltaT, h, f);
+            }
         };
 
 
@@ -113,9 +255,6 @@ public:
 
     // Member Functions
 
-        //- Which concrete model this is
-        virtual modelKind kind() const = 0;
-
         //- Does the model cement contacts (cement())?
         virtual bool bonds() const
         {
@@ -146,6 +285,42 @@ public:
             const scalar invMassJ,
             const scalar invInertiaI,
             const scalar invInertiaJ
+        ) const
+        {
+            return 0;
+        }
+
+
+    // Per-contact state beyond the contact history files (restart)
+
+        //- Name of the model's restart file of per-contact state, in
+        //  <time>/uniform/<cloud>/ (default: none, word::null)
+        virtual word contactStateName() const
+        {
+            return word::null;
+        }
+
+        //- Does contact h carry such state (to be written)?
+        virtual bool hasContactState(const contactHistory&) const
+        {
+            return false;
+        }
+
+        //- Write the state of the contacts h (in this order) as entries
+        virtual void writeContactState
+        (
+            const UList<const contactHistory*>& h,
+            Ostream& os
+        ) const
+        {}
+
+        //- Read the entries of writeContactState from dict into the
+        //  contacts h (in the order written; nullptr: the contact is gone,
+        //  skipped); returns the number of contacts set
+        virtual label readContactState
+        (
+            const dictionary& dict,
+            const UList<contactHistory*>& h
         ) const
         {
             return 0;

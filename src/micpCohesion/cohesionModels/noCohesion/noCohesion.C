@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace cohesionModels
 {
-    defineTypeNameAndDebug(noCohesion, 0);
-    addToRunTimeSelectionTable(cohesionModel, noCohesion, dictionary);
+    makeContactLawModel(cohesionModel, noCohesion);
 }
 }
 

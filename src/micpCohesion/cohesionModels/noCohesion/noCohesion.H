@@ -37,6 +37,8 @@ SourceFiles
 #include "contactHistory.H"
 #include "contactPairCoefficients.H"
 
+registerContactLawModel(cohesion, noCohesion)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -55,6 +57,8 @@ public:
 
     //- The inline kernel
     struct kernel
+    :
+        public cohesionModel::kernelBase
     {
         //- Cohesion part of the normal force: none
         inline scalar normalForce
@@ -88,12 +92,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::none;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace cohesionModels
 {
-    defineTypeNameAndDebug(parallelBond, 0);
-    addToRunTimeSelectionTable(cohesionModel, parallelBond, dictionary);
+    makeContactLawModel(cohesionModel, parallelBond);
 }
 }
 
@@ -187,6 +186,62 @@ Foam::scalar Foam::cohesionModels::parallelBond::bondFrequencySqr
     const scalar wb = s.kn*s.I*invJ;
 
     return max(max(wn, ws), max(wt, wb));
+}
+
+
+void Foam::cohesionModels::parallelBond::writeContactState
+(
+    const UList<const contactHistory*>& h,
+    Ostream& os
+) const
+{
+    const label n = h.size();
+    scalarList Fn(n), Mt(n);
+    List<vector> Fs(n), Mb(n);
+    forAll(h, s)
+    {
+        Fn[s] = h[s]->bondNormalForce;
+        Fs[s] = h[s]->bondShearForce;
+        Mt[s] = h[s]->bondTwistingMoment;
+        Mb[s] = h[s]->bondBendingMoment;
+    }
+    os.writeEntry("normalForce", Fn);
+    os.writeEntry("shearForce", Fs);
+    os.writeEntry("twistingMoment", Mt);
+    os.writeEntry("bendingMoment", Mb);
+}
+
+
+Foam::label Foam::cohesionModels::parallelBond::readContactState
+(
+    const dictionary& dict,
+    const UList<contactHistory*>& h
+) const
+{
+    const scalarList Fn(dict.get<scalarList>("normalForce"));
+    const List<vector> Fs(dict.get<List<vector>>("shearForce"));
+    const scalarList Mt(dict.get<scalarList>("twistingMoment"));
+    const List<vector> Mb(dict.get<List<vector>>("bendingMoment"));
+    const label n = h.size();
+    if (Fn.size() != n || Fs.size() != n || Mt.size() != n || Mb.size() != n)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Inconsistent list sizes in " << dict.name()
+            << exit(FatalIOError);
+    }
+    label nSet = 0;
+    forAll(h, s)
+    {
+        if (h[s])
+        {
+            h[s]->bondNormalForce = Fn[s];
+            h[s]->bondShearForce = Fs[s];
+            h[s]->bondTwistingMoment = Mt[s];
+            h[s]->bondBendingMoment = Mb[s];
+            ++nSet;
+        }
+    }
+    return nSet;
 }
 
 

@@ -127,6 +127,8 @@ SourceFiles
 #include "contactPairCoefficients.H"
 #include "mathematicalConstants.H"
 
+registerContactLawModel(cohesion, parallelBond)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -362,12 +364,6 @@ public:
 
     // Member Functions
 
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::parallelBond;
-        }
-
         //- The inline kernel
         kernel makeKernel() const
         {
@@ -407,6 +403,35 @@ public:
             const scalar invMassJ,
             const scalar invInertiaI,
             const scalar invInertiaJ
+        ) const;
+
+
+    // Per-contact state: the forces and moments of the intact bonds
+
+        //- The restart file: parallelBondState
+        virtual word contactStateName() const
+        {
+            return "parallelBondState";
+        }
+
+        //- Is the bond of h intact?
+        virtual bool hasContactState(const contactHistory& h) const
+        {
+            return h.bond == contactHistory::bondState::intact;
+        }
+
+        //- Write normalForce, shearForce, twistingMoment, bendingMoment
+        virtual void writeContactState
+        (
+            const UList<const contactHistory*>& h,
+            Ostream& os
+        ) const;
+
+        //- Read them back (sizes checked against h)
+        virtual label readContactState
+        (
+            const dictionary& dict,
+            const UList<contactHistory*>& h
         ) const;
 };
 

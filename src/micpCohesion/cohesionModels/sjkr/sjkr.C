@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace cohesionModels
 {
-    defineTypeNameAndDebug(sjkr, 0);
-    addToRunTimeSelectionTable(cohesionModel, sjkr, dictionary);
+    makeContactLawModel(cohesionModel, sjkr);
 }
 }
 

@@ -55,6 +55,8 @@ SourceFiles
 #include "contactPairCoefficients.H"
 #include "mathematicalConstants.H"
 
+registerContactLawModel(cohesion, sjkr)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -106,6 +108,8 @@ public:
 
     //- The inline kernel
     struct kernel
+    :
+        public cohesionModel::kernelBase
     {
         //- Cohesion part of the normal force, -chi A
         inline scalar normalForce
@@ -139,12 +143,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::sjkr;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

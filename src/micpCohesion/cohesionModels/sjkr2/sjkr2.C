@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace cohesionModels
 {
-    defineTypeNameAndDebug(sjkr2, 0);
-    addToRunTimeSelectionTable(cohesionModel, sjkr2, dictionary);
+    makeContactLawModel(cohesionModel, sjkr2);
 }
 }
 

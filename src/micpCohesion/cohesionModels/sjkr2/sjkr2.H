@@ -46,6 +46,8 @@ SourceFiles
 #include "contactPairCoefficients.H"
 #include "mathematicalConstants.H"
 
+registerContactLawModel(cohesion, sjkr2)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -77,6 +79,8 @@ public:
 
     //- The inline kernel
     struct kernel
+    :
+        public cohesionModel::kernelBase
     {
         //- Cohesion part of the normal force, -chi A
         inline scalar normalForce
@@ -110,12 +114,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::sjkr2;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

@@ -22,8 +22,12 @@ Description
     'kernel' struct) that the contact loop calls inline, through
     contactLaw::visit (see contactLaw.H).
 
-    Every model shares the history tangential spring of LIGGGHTS
-    'tangential history' (tangentialHistory.H).
+    The tangential part is a model of its own (tangentialModel, entry
+    'tangentialModel', default history: tangentialHistory.H).
+
+    A new model: one header with registerContactLawModel(contact, <name>)
+    and one .C with makeContactLawModel(contactModel, <name>); see
+    contactLawModelList.H.
 
 Usage
     \verbatim
@@ -43,6 +47,9 @@ SourceFiles
 #include "MinMax.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "contactGeometry.H"
+#include "contactStiffness.H"
+#include "contactLawModelList.H"
 #include "contactPairCoefficients.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -66,13 +73,71 @@ protected:
 
 public:
 
-    // Public Data Types
+    // Public Classes
 
-        //- The concrete models, for the switch-once kernel dispatch
-        enum class modelKind
+        //- The kernel of the generic path: one virtual call per contact
+        class genericKernel
         {
-            hertzMindlin,
-            linearSpringDashpot
+        public:
+
+            virtual ~genericKernel() = default;
+
+            //- Stiffness and damping of one contact
+            virtual void stiffness
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                contactStiffness& k
+            ) const = 0;
+        };
+
+        //- The generic kernel of an inline kernel
+        template<class Kernel>
+        class genericKernelOf
+        :
+            public genericKernel
+        {
+            const Kernel k_;
+
+        public:
+
+            explicit genericKernelOf(const Kernel& kernel)
+            :
+                k_(kernel)
+            {}
+
+            virtual void stiffness
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                contactStiffness& k
+            ) const
+            {
+                k_.stiffness(c, g, k);
+            }
+        };
+
+        //- A kernel (value) that forwards to a generic kernel
+        class virtualKernel
+        {
+            std::shared_ptr<const genericKernel> k_;
+
+        public:
+
+            explicit virtualKernel(std::shared_ptr<const genericKernel> k)
+            :
+                k_(std::move(k))
+            {}
+
+            inline void stiffness
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                contactStiffness& k
+            ) const
+            {
+                k_->stiffness(c, g, k);
+            }
         };
 
 
@@ -115,9 +180,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const = 0;
 
         //- Fill in the model's own per-pair coefficients (once)
         virtual void setCoefficients(contactPairCoefficients&) const

@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace contactModels
 {
-    defineTypeNameAndDebug(hertzMindlin, 0);
-    addToRunTimeSelectionTable(contactModel, hertzMindlin, dictionary);
+    makeContactLawModel(contactModel, hertzMindlin);
 }
 }
 

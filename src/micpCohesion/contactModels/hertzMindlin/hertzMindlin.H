@@ -61,6 +61,8 @@ SourceFiles
 #include "contactGeometry.H"
 #include "contactStiffness.H"
 
+registerContactLawModel(contact, hertzMindlin)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -118,12 +120,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::hertzMindlin;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace contactModels
 {
-    defineTypeNameAndDebug(linearSpringDashpot, 0);
-    addToRunTimeSelectionTable(contactModel, linearSpringDashpot, dictionary);
+    makeContactLawModel(contactModel, linearSpringDashpot);
 }
 }
 

@@ -63,6 +63,8 @@ SourceFiles
 #include "contactGeometry.H"
 #include "contactStiffness.H"
 
+registerContactLawModel(contact, linearSpringDashpot)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -122,12 +124,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::linearSpringDashpot;
-        }
 
         //- Set k_n, k_t of every pair
         virtual void setCoefficients(contactPairCoefficients& c) const;

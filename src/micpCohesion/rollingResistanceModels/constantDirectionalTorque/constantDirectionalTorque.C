@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace rollingResistanceModels
 {
-    defineTypeNameAndDebug(constantDirectionalTorque, 0);
-    addToRunTimeSelectionTable(rollingResistanceModel, constantDirectionalTorque, dictionary);
+    makeContactLawModel(rollingResistanceModel, constantDirectionalTorque);
 }
 }
 

@@ -49,6 +49,8 @@ SourceFiles
 #include "contactStiffness.H"
 #include "contactPairCoefficients.H"
 
+registerContactLawModel(rollingResistance, constantDirectionalTorque)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -115,12 +117,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::constantDirectionalTorque;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace rollingResistanceModels
 {
-    defineTypeNameAndDebug(epsd, 0);
-    addToRunTimeSelectionTable(rollingResistanceModel, epsd, dictionary);
+    makeContactLawModel(rollingResistanceModel, epsd);
 }
 }
 

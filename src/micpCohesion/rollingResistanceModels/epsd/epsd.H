@@ -51,6 +51,8 @@ SourceFiles
 #include "contactStiffness.H"
 #include "contactPairCoefficients.H"
 
+registerContactLawModel(rollingResistance, epsd)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -123,12 +125,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::epsd;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

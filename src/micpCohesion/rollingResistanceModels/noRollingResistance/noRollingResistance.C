@@ -20,8 +20,7 @@ namespace Foam
 {
 namespace rollingResistanceModels
 {
-    defineTypeNameAndDebug(noRollingResistance, 0);
-    addToRunTimeSelectionTable(rollingResistanceModel, noRollingResistance, dictionary);
+    makeContactLawModel(rollingResistanceModel, noRollingResistance);
 }
 }
 

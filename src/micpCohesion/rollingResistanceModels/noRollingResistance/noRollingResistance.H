@@ -38,6 +38,8 @@ SourceFiles
 #include "contactStiffness.H"
 #include "contactPairCoefficients.H"
 
+registerContactLawModel(rollingResistance, noRollingResistance)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -87,12 +89,6 @@ public:
 
 
     // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const
-        {
-            return modelKind::none;
-        }
 
         //- The inline kernel
         kernel makeKernel() const

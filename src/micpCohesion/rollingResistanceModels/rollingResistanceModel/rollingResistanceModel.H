@@ -25,6 +25,11 @@ Description
     derived class hands out a non-virtual inline 'kernel' whose apply()
     adds the rolling torque to the contact's torques.
 
+    A new model: one header with
+    registerContactLawModel(rollingResistance, <name>) and one .C with
+    makeContactLawModel(rollingResistanceModel, <name>); see
+    contactLawModelList.H.
+
 Usage
     \verbatim
     rollingResistanceModel  constantDirectionalTorque; // none | epsd
@@ -42,6 +47,12 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "contactGeometry.H"
+#include "contactHistory.H"
+#include "contactForce.H"
+#include "contactStiffness.H"
+#include "contactPairCoefficients.H"
+#include "contactLawModelList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -55,14 +66,83 @@ class rollingResistanceModel
 {
 public:
 
-    // Public Data Types
+    // Public Classes
 
-        //- The concrete models, for the switch-once kernel dispatch
-        enum class modelKind
+        //- The kernel of the generic path: one virtual call per contact
+        class genericKernel
         {
-            none,
-            constantDirectionalTorque,
-            epsd
+        public:
+
+            virtual ~genericKernel() = default;
+
+            //- Add the rolling torque of one contact
+            virtual void apply
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                const contactStiffness& k,
+                const scalar normalForce,
+                const scalar deltaT,
+                contactHistory& h,
+                contactForce& f
+            ) const = 0;
+        };
+
+        //- The generic kernel of an inline kernel
+        template<class Kernel>
+        class genericKernelOf
+        :
+            public genericKernel
+        {
+            const Kernel k_;
+
+        public:
+
+            explicit genericKernelOf(const Kernel& kernel)
+            :
+                k_(kernel)
+            {}
+
+            virtual void apply
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                const contactStiffness& k,
+                const scalar normalForce,
+                const scalar deltaT,
+                contactHistory& h,
+                contactForce& f
+            ) const
+            {
+                k_.apply(c, g, k, normalForce, deltaT, h, f);
+            }
+        };
+
+        //- A kernel (value) that forwards to a generic kernel
+        class virtualKernel
+        {
+            std::shared_ptr<const genericKernel> k_;
+
+        public:
+
+            explicit virtualKernel(std::shared_ptr<const genericKernel> k)
+            :
+                k_(std::move(k))
+            {}
+
+            inline void apply
+            (
+                const contactPairCoefficients& c,
+                const contactGeometry& g,
+                const contactStiffness& k,
+                const scalar normalForce,
+                const scalar deltaT,
+                contactHistory& h,
+                contactForce& f
+            ) const
+            {
+                k_->apply(c, g, k, normalForce, deltaT, h, f);
+            }
         };
 
 
@@ -103,12 +183,6 @@ public:
 
     //- Destructor
     virtual ~rollingResistanceModel() = default;
-
-
-    // Member Functions
-
-        //- Which concrete model this is
-        virtual modelKind kind() const = 0;
 };
 
 

@@ -10,13 +10,14 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Class
-    Foam::tangentialHistory
+    Foam::tangentialModels::tangentialHistory
 
 Group
     grpMicpCohesion
 
 Description
-    The history tangential spring with a Coulomb limit, exactly as LIGGGHTS
+    Tangential model 'history' (the default of the entry tangentialModel):
+    the history tangential spring with a Coulomb limit, exactly as LIGGGHTS
     'tangential history' (tangential_model_history.h, LIGGGHTS-PUBLIC 3.8):
 
     relative tangential velocity at the contact point,
@@ -54,92 +55,135 @@ Description
     Wall lever arm: c_i = R_i - d_n/2, as for a particle pair and as
     LIGGGHTS' wall contacts (the contact point at half the overlap).
 
+Usage
+    \verbatim
+    tangentialModel     history;    // the default; no coefficients
+    \endverbatim
+
 SourceFiles
-    tangentialHistory.H
+    tangentialHistory.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef tangentialHistory_H
 #define tangentialHistory_H
 
+#include "tangentialModel.H"
 #include "contactGeometry.H"
 #include "contactHistory.H"
 #include "contactForce.H"
 #include "contactStiffness.H"
 #include "contactPairCoefficients.H"
 
+registerContactLawModel(tangential, tangentialHistory)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace tangentialModels
 {
 
 /*---------------------------------------------------------------------------*                      Class tangentialHistory Declaration
 \*---------------------------------------------------------------------------*/
 
-struct tangentialHistory
+class tangentialHistory
+:
+    public tangentialModel
 {
-    //- Add the tangential force and torques of one contact to f, updating
-    //  the spring in h. normalForce: the signed normal force of the
-    //  Coulomb limit (Hertz + damping, or total with tangentialReduce).
-    inline static void apply
-    (
-        const contactPairCoefficients& c,
-        const contactGeometry& g,
-        const contactStiffness& k,
-        const scalar normalForce,
-        const scalar deltaT,
-        contactHistory& h,
-        contactForce& f
-    )
+public:
+
+    //- The inline kernel
+    struct kernel
     {
-        const vector& en = g.normal;
-        const scalar cI = g.radiusI - 0.5*g.overlap;
-        const scalar cJ = g.wall ? 0 : g.radiusJ - 0.5*g.overlap;
-
-        const vector& vr = g.relativeVelocity;
-        const vector vt =
-            vr - (vr & en)*en - ((cI*g.omegaI + cJ*g.omegaJ) ^ en);
-
-        vector& xi = h.shearDisplacement;
-        xi += vt*deltaT;
-        xi -= (xi & en)*en;
-
-        const scalar xiMag = mag(xi);
-        vector Ft(-k.kt*xi);
-
-        const scalar FtShear = k.kt*xiMag;
-        const scalar FtFriction = c.friction*mag(normalForce);
-
-        if (FtShear > FtFriction)
+        //- Add the tangential force and torques of one contact to f, updating
+        //  the spring in h. normalForce: the signed normal force of the
+        //  Coulomb limit (Hertz + damping, or total with tangentialReduce).
+        inline void apply
+        (
+            const contactPairCoefficients& c,
+            const contactGeometry& g,
+            const contactStiffness& k,
+            const scalar normalForce,
+            const scalar deltaT,
+            contactHistory& h,
+            contactForce& f
+        ) const
         {
-            if (xiMag > 0)
+            const vector& en = g.normal;
+            const scalar cI = g.radiusI - 0.5*g.overlap;
+            const scalar cJ = g.wall ? 0 : g.radiusJ - 0.5*g.overlap;
+
+            const vector& vr = g.relativeVelocity;
+            const vector vt =
+                vr - (vr & en)*en - ((cI*g.omegaI + cJ*g.omegaJ) ^ en);
+
+            vector& xi = h.shearDisplacement;
+            xi += vt*deltaT;
+            xi -= (xi & en)*en;
+
+            const scalar xiMag = mag(xi);
+            vector Ft(-k.kt*xi);
+
+            const scalar FtShear = k.kt*xiMag;
+            const scalar FtFriction = c.friction*mag(normalForce);
+
+            if (FtShear > FtFriction)
             {
-                Ft *= FtFriction/FtShear;
-                xi = -Ft/k.kt;
+                if (xiMag > 0)
+                {
+                    Ft *= FtFriction/FtShear;
+                    xi = -Ft/k.kt;
+                }
+                else
+                {
+                    Ft = Zero;
+                }
+                f.sliding = true;
             }
             else
             {
-                Ft = Zero;
+                Ft -= k.gammat*vt;
             }
-            f.sliding = true;
+
+            const vector enXFt(en ^ Ft);
+
+            f.tangentialForce = Ft;
+            f.force += Ft;
+            f.torqueI -= cI*enXFt;
+            f.torqueJ -= cJ*enXFt;
         }
-        else
+    };
+
+
+    //- Runtime type information
+    TypeName("history");
+
+
+    // Constructors
+
+        //- Construct from the contact law dictionary
+        explicit tangentialHistory(const dictionary&)
+        {}
+
+
+    //- Destructor
+    virtual ~tangentialHistory() = default;
+
+
+    // Member Functions
+
+        //- The inline kernel
+        kernel makeKernel() const
         {
-            Ft -= k.gammat*vt;
+            return kernel();
         }
-
-        const vector enXFt(en ^ Ft);
-
-        f.tangentialForce = Ft;
-        f.force += Ft;
-        f.torqueI -= cI*enXFt;
-        f.torqueJ -= cJ*enXFt;
-    }
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace tangentialModels
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
