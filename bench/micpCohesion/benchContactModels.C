@@ -16,8 +16,13 @@ Description
     Contact evaluations per second of Hertz-Mindlin + history + SJKR on
     one core: the inlined kernel (contactLaw::visit) and the same law
     behind one virtual call per contact (contactLaw::evaluator), in the
-    same run. 4096 contacts with varied overlaps and velocities, swept
-    repeatedly; the history is updated as in a real run.
+    same run; with -generic also the generic kernel (contactLaw::
+    visitGeneric, one virtual call per model per contact, the path of a
+    model from a user library). 4096 contacts with varied overlaps and
+    velocities, swept repeatedly; the history is updated as in a real run.
+
+Usage
+    benchContactModels [-generic]
 
 \*---------------------------------------------------------------------------*/
 
@@ -26,14 +31,17 @@ Description
 #include "Random.H"
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-int main()
+int main(int argc, char* argv[])
 {
+    const bool generic = argc > 1 && std::string(argv[1]) == "-generic";
+
     IStringStream is
     (
         "contactModel hertzMindlin; cohesionModel sjkr;"
@@ -107,6 +115,32 @@ int main()
     }
     const auto t2 = clock::now();
 
+    // Generic kernel (virtual call per model per contact)
+    auto t3 = t2;
+    if (generic)
+    {
+        std::vector<contactHistory> hist3(nContacts);
+        law.visitGeneric
+        (
+            [&](const auto& kernel)
+            {
+                for (label s = 0; s < nSweeps; ++s)
+                {
+                    for (label i = 0; i < nContacts; ++i)
+                    {
+                        kernel.evaluate
+                        (
+                            law.pair(0, matJ[i]), geom[i], dt, hist3[i],
+                            force[i]
+                        );
+                    }
+                    checksum += force[s % nContacts].force;
+                }
+            }
+        );
+        t3 = clock::now();
+    }
+
     const scalar n = scalar(nContacts)*nSweeps;
     const scalar sInline = std::chrono::duration<double>(t1 - t0).count();
     const scalar sVirtual = std::chrono::duration<double>(t2 - t1).count();
@@ -114,7 +148,15 @@ int main()
     Info<< "contactEvaluations     " << n << ";" << nl
         << "inlinedKernelPerSecond " << n/sInline << ";" << nl
         << "virtualCallPerSecond   " << n/sVirtual << ";" << nl
-        << "virtualOverInlinedTime " << sVirtual/sInline << ";" << nl
+        << "virtualOverInlinedTime " << sVirtual/sInline << ";" << nl;
+    if (generic)
+    {
+        const scalar sGeneric =
+            std::chrono::duration<double>(t3 - t2).count();
+        Info<< "genericKernelPerSecond " << n/sGeneric << ";" << nl
+            << "genericOverInlinedTime " << sGeneric/sInline << ";" << nl;
+    }
+    Info
         << "// checksum " << checksum << endl;
 
     return 0;
