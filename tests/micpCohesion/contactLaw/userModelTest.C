@@ -293,6 +293,7 @@ TEST(userModel, genericPathMatchesInlineKernels)
     {
         for (const char* r : rolling)
         {
+            SCOPED_TRACE(std::string(c) + " " + r);
             const contactLaw law
             (
                 makeDict
@@ -302,7 +303,9 @@ TEST(userModel, genericPathMatchesInlineKernels)
                         std::string("contactModel hertzMindlin;")
                       + " cohesionModel " + c + ";"
                       + " rollingResistanceModel " + r + ";"
-                      + " cementedBondCoeffs { meanTensileForce 1e-3; }"
+                      + " cementedBondCoeffs { meanTensileForce 1e-3;"
+                        " distribution lognormal; coefficientOfVariation 0.5;"
+                        " seed 7; healedCohesion sjkr; }"
                       + " parallelBondCoeffs { radiusMultiplier 0.5;"
                         " tensileStrength 1e6; shearStrength 1e6; }",
                         0.5, 0.5, 0.1, 1e4
