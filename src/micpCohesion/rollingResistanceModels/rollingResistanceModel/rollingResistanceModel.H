@@ -53,6 +53,7 @@ SourceFiles
 #include "contactStiffness.H"
 #include "contactPairCoefficients.H"
 #include "contactLawModelList.H"
+#include "applyKernels.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,82 +69,13 @@ public:
 
     // Public Classes
 
-        //- The kernel of the generic path: one virtual call per contact
-        class genericKernel
-        {
-        public:
-
-            virtual ~genericKernel() = default;
-
-            //- Add the rolling torque of one contact
-            virtual void apply
-            (
-                const contactPairCoefficients& c,
-                const contactGeometry& g,
-                const contactStiffness& k,
-                const scalar normalForce,
-                const scalar deltaT,
-                contactHistory& h,
-                contactForce& f
-            ) const = 0;
-        };
-
-        //- The generic kernel of an inline kernel
+        //- The generic path (one virtual call per contact), the generic
+        //  kernel of an inline kernel, the forwarding kernel value
+        //  (applyKernels.H, shared with the other apply() models)
+        typedef applyKernel genericKernel;
         template<class Kernel>
-        class genericKernelOf
-        :
-            public genericKernel
-        {
-            const Kernel k_;
-
-        public:
-
-            explicit genericKernelOf(const Kernel& kernel)
-            :
-                k_(kernel)
-            {}
-
-            virtual void apply
-            (
-                const contactPairCoefficients& c,
-                const contactGeometry& g,
-                const contactStiffness& k,
-                const scalar normalForce,
-                const scalar deltaT,
-                contactHistory& h,
-                contactForce& f
-            ) const
-            {
-                k_.apply(c, g, k, normalForce, deltaT, h, f);
-            }
-        };
-
-        //- A kernel (value) that forwards to a generic kernel
-        class virtualKernel
-        {
-            std::shared_ptr<const genericKernel> k_;
-
-        public:
-
-            explicit virtualKernel(std::shared_ptr<const genericKernel> k)
-            :
-                k_(std::move(k))
-            {}
-
-            inline void apply
-            (
-                const contactPairCoefficients& c,
-                const contactGeometry& g,
-                const contactStiffness& k,
-                const scalar normalForce,
-                const scalar deltaT,
-                contactHistory& h,
-                contactForce& f
-            ) const
-            {
-                k_->apply(c, g, k, normalForce, deltaT, h, f);
-            }
-        };
+        using genericKernelOf = applyKernelOf<Kernel>;
+        typedef virtualApplyKernel virtualKernel;
 
 
     //- Runtime type information
