@@ -76,6 +76,12 @@ Usage
       - \par -noPlot
         Do not run gnuplot (the .dat and .gp files are still written)
 
+Note
+    Over 500 lines: the header's documentation (80 lines) and one
+    sequence (options, read and check the points, fit, log, table, gnuplot
+    script); the fit is erosionCurveFit, the gnuplot terminal and run
+    gnuplotFigure; the rest is this utility's own input and output.
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -83,6 +89,7 @@ Usage
 #include "OFstream.H"
 #include "IOstreams.H"
 #include "erosionCurveFit.H"
+#include "gnuplotFigure.H"
 #include "MinMax.H"
 #include "dictionary.H"
 
@@ -624,14 +631,9 @@ int main(int argc, char *argv[])
     const fileName pngFile(output + ".png");
     {
         OFstream os(gpFile);
-        os  << "# efaErosionCurve: plot of " << datFile.name().c_str() << nl
-            << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {" << nl
-            << "    set terminal pngcairo size 900,650 font ',11'" << nl
-            << "} else {" << nl
-            << "    set terminal png size 900,650" << nl
-            << "}" << nl
-            << "set output '" << pngFile.name().c_str() << "'" << nl
-            << "set xlabel 'shear stress {/Symbol t} [Pa]'" << nl;
+        os  << "# efaErosionCurve: plot of " << datFile.name().c_str() << nl;
+        gnuplotFigure::terminal(os, pngFile, 900, 650);
+        os  << "set xlabel 'shear stress {/Symbol t} [Pa]'" << nl;
         // Column 2: the EFA rates (1 mm over the erosion time); another
         // column (erosionMonitor's third): the descent rate of the surface,
         // a different measure, labelled as such
@@ -701,20 +703,7 @@ int main(int argc, char *argv[])
 
     if (!args.found("noPlot"))
     {
-        const std::string cmd =
-            "cd '" + gpFile.path() + "' && gnuplot '" + gpFile.name() + "'";
-        if (std::system(cmd.c_str()) == 0 && Foam::fileSize(pngFile) > 0)
-        {
-            Info<< "plot                \"" << pngFile.c_str() << "\";"
-                << nl;
-        }
-        else
-        {
-            // No empty or partial PNG left behind
-            Foam::rm(pngFile);
-            WarningInFunction
-                << "gnuplot failed (" << cmd.c_str() << "): no plot" << nl;
-        }
+        gnuplotFigure::run(gpFile, pngFile);
     }
 
     Info<< endl;

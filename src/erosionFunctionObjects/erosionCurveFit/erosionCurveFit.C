@@ -9,6 +9,12 @@ License
     This file is part of efaDemFoam, distributed under the terms of the GNU
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
+Note
+    Over 500 lines: one class, the fit of paper Eq. 2 (its residual
+    functor, the data checks and the bounds on tau_c, the bounded
+    Levenberg-Marquardt fit with its error estimates, the accessors); a
+    split would only scatter one class's member functions over files.
+
 \*---------------------------------------------------------------------------*/
 
 #include "erosionCurveFit.H"

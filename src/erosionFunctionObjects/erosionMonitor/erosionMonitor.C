@@ -9,6 +9,13 @@ License
     This file is part of efaDemFoam, distributed under the terms of the GNU
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
+Note
+    Over 500 lines: the member functions of one class (read, sample,
+    summarise, the restart state). Its other jobs are already classes of
+    their own (specimenSurface: the sampling surface, erosionSummary: the
+    summary and curve point, erosionMonitorState: the restart record); a
+    further split would only scatter erosionMonitor's members over files.
+
 \*---------------------------------------------------------------------------*/
 
 #include "erosionMonitor.H"
