@@ -136,7 +136,8 @@ void Foam::labErosionPlot::write
         const scalar yHigh = std::pow(10.0, std::ceil(std::log10(rateMax)) + 1);
         os  << "set title 'Erosion curve of " << name.c_str()
             << " (EFA: 1 mm / mean erosion time; {/Symbol t} by Eq. 1,"
-            << " D_h = " << labSettings::fixed(1e3*s.hydraulicDiameter, 1).c_str()
+            << " D_h = "
+            << labSettings::fixed(1e3*s.hydraulicDiameter, 1).c_str()
             << " mm)'" << nl
             << "set xlabel 'shear stress {/Symbol t} [Pa]'" << nl
             << "set ylabel 'erosion rate z'' [mm/h]'" << nl
@@ -163,7 +164,8 @@ void Foam::labErosionPlot::write
             os  << ", \\" << nl << "    '' index 2 using 1:2 with lines lw 2.5"
                 << " lc rgb 'red' title 'Eq. 2 fit: {/Symbol t}_c = "
                 << labSettings::fixed(fit.tauC(), 3).c_str() << " Pa, k = "
-                << labSettings::fixed(fit.k(), 0).c_str() << " mm/h, {/Symbol q} = "
+                << labSettings::fixed(fit.k(), 0).c_str()
+                << " mm/h, {/Symbol q} = "
                 << labSettings::fixed(fit.theta(), 2).c_str() << "'";
         }
         os  << nl;

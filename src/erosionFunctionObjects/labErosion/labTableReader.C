@@ -76,7 +76,8 @@ std::vector<Foam::efaLabRun> Foam::labTableReader::read
             FatalErrorInFunction
                 << file << " line " << lineNo << ": velocity " << U
                 << " m/s; an EFA run has a mean velocity in (0, "
-                << labTextTable::velocityMax << "] m/s (column 1)" << exit(FatalError);
+                << labTextTable::velocityMax << "] m/s (column 1)"
+                << exit(FatalError);
         }
 
         List<efaLabRun::channelState> state(nColumns - 1);
