@@ -9,7 +9,8 @@ License
     This file is part of efaDemFoam, distributed under the terms of the GNU
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
-Note
+Description
+    The member functions of erosionCurveFit (see erosionCurveFit.H).
     Over 500 lines: one class, the fit of paper Eq. 2 (its residual
     functor, the data checks and the bounds on tau_c, the bounded
     Levenberg-Marquardt fit with its error estimates, the accessors); a
