@@ -89,6 +89,12 @@ surfaceScalarField phic
     phi/alphaf
 );
 
+// The ddt flux correction of the pressure equation (Rhie-Chow-type
+// coupling of the face flux with the cell velocity of the last step):
+// PIMPLE entry ddtCorr, default yes (the behaviour before the entry existed)
+const bool ddtCorr = pimple.dict().getOrDefault<bool>("ddtCorr", true);
+Info<< "PIMPLE: ddtCorr " << Switch(ddtCorr) << nl << endl;
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);

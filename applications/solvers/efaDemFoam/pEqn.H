@@ -6,11 +6,11 @@ volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 
-surfaceScalarField phiHbyA
-(
-    "phiHbyA",
-    fvc::flux(HbyA) + alphaf*rAUf*fvc::ddtCorr(U, phic)
-);
+surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));
+if (ddtCorr)
+{
+    phiHbyA += alphaf*rAUf*fvc::ddtCorr(U, phic);
+}
 
 if (p.needReference())
 {

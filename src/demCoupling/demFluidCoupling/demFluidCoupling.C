@@ -70,12 +70,56 @@ struct minOwnerPlusShare
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+bool Foam::demFluidCoupling::grainsUnchanged() const
+{
+    const label n = cloud_.size();
+    if
+    (
+        locatedOrigId_.size() != n
+     || centreCell_.size() != n
+     || shareStart_.size() != n + 1
+    )
+    {
+        return false;
+    }
+    const UList<label>& origId = cloud_.origId();
+    const UList<vector>& x = cloud_.position();
+    const UList<scalar>& d = cloud_.diameter();
+    for (label i = 0; i < n; ++i)
+    {
+        if
+        (
+            origId[i] != locatedOrigId_[i]
+         || x[i] != locatedPosition_[i]
+         || d[i] != locatedDiameter_[i]
+        )
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 void Foam::demFluidCoupling::locateGrains()
 {
+    // The same grains at the same places (the cloud is replicated, so every
+    // processor decides alike): the cells, shares and owners found last
+    // time hold (the search starts from the cells found then, which hold
+    // the points)
+    if (grainsUnchanged())
+    {
+        return;
+    }
+
     const label n = cloud_.size();
     const UList<vector>& x = cloud_.position();
     const UList<scalar>& d = cloud_.diameter();
     const boundBox& bb = mesh_.bounds();
+
+    locatedOrigId_ = cloud_.origId();
+    locatedPosition_ = x;
+    locatedDiameter_ = d;
 
     if (centreCell_.size() != n)
     {

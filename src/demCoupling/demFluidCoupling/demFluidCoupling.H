@@ -191,6 +191,12 @@ class demFluidCoupling
         //- Fraction of each grain inside the whole mesh
         scalarField shareInMesh_;
 
+        //- The grains (origId, position, diameter) at the last location:
+        //  while none has changed (frozen grains) the location is kept
+        labelList locatedOrigId_;
+        vectorField locatedPosition_;
+        scalarField locatedDiameter_;
+
         //- The part of fluidForce that is not exchanged (model A), per
         //  grain as at the last force update, and the grains' origIds then
         vectorField notExchangedForce_;
@@ -217,8 +223,13 @@ class demFluidCoupling
     // Private Member Functions
 
         //- Locate the grains' centres, decide the owning processor, and
-        //  share the grains among the cells
+        //  share the grains among the cells; nothing to do if every grain
+        //  is where it was at the last location (frozen grains)
         void locateGrains();
+
+        //- Is every grain (origId, position, diameter) as at the last
+        //  location?
+        bool grainsUnchanged() const;
 
         //- The exchange source from the cloud's impulses
         void exchangeMomentum(const bool frozen);
