@@ -46,6 +46,12 @@ Description
     flux, so that OpenFOAM's wallShearStress and yPlus function objects work
     unchanged. With alpha = 1 and no sources the equations are pimpleFoam's.
 
+    PIMPLE entry (system/fvSolution), printed in the log:
+    \table
+        Property | Description                               | Required | Default
+        ddtCorr  | ddt flux correction in the pressure equation | no    | yes
+    \endtable
+
     \heading Required fields
     \plaintable
         U       | Velocity [m/s]
