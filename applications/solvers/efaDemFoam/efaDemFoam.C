@@ -97,6 +97,30 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
+    // A restart: the coefficients of k's mixed patches (valueFraction and
+    // refValue of turbulentIntensityKineticEnergyInlet, inletOutlet) are not
+    // written, they start as 0 (zero gradient). kOmegaSST::correct() takes
+    // fvc::grad(k) for F1 before its k equation updates them, so the
+    // restarted run's first step saw a zero normal gradient of k on the
+    // inlet: k differed by 2e-9, nut by 4e-10 and omega by 2e-13 one step
+    // after the restart, then the grains amplified it (tests/cases/
+    // efaRestart). Updating them here, from the read fields as the
+    // uninterrupted run did at the end of the written step, makes U, p,
+    // phi, k, omega and nut one step after a restart bit for bit those of
+    // the uninterrupted run. The values are unchanged (they were written
+    // after the same evaluation). omega and epsilon are not touched: their
+    // models update their boundary conditions first (the wall functions
+    // need the model's G field, which exists only inside correct()).
+    if (runTime.timeIndex() > 0)
+    {
+        const word kName(IOobject::groupName("k", U.group()));
+        if (mesh.foundObject<volScalarField>(kName))
+        {
+            mesh.lookupObjectRef<volScalarField>(kName)
+               .correctBoundaryConditions();
+        }
+    }
+
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
