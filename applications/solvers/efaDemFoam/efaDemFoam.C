@@ -95,7 +95,34 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
+    // A restart: the nut that was read is the uninterrupted run's. validate()
+    // evaluates it once more, and the Newton iteration of Spalding's wall
+    // function (nutUSpaldingWallFunction) starts from the current nut_w:
+    // with its default tolerance 0.01 the restarted nut_w moved by 6e-6 and
+    // U by 7e-9 relative one step after the restart. Keep the read nut
+    // (validate() recomputes the internal field bit for bit from k, omega
+    // and U; == also sets the fixed-value wall patches).
+    const word nutName(IOobject::groupName("nut", U.group()));
+    autoPtr<volScalarField> nutRead;
+    if (runTime.timeIndex() > 0 && mesh.foundObject<volScalarField>(nutName))
+    {
+        nutRead.reset
+        (
+            new volScalarField
+            (
+                "nutRead",
+                mesh.lookupObject<volScalarField>(nutName)
+            )
+        );
+    }
+
     turbulence->validate();
+
+    if (nutRead.valid())
+    {
+        mesh.lookupObjectRef<volScalarField>(nutName) == nutRead();
+        nutRead.clear();
+    }
 
     // A restart: the coefficients of k's mixed patches (valueFraction and
     // refValue of turbulentIntensityKineticEnergyInlet, inletOutlet) are not
