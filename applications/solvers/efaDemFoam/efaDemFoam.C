@@ -46,6 +46,12 @@ Description
     flux, so that OpenFOAM's wallShearStress and yPlus function objects work
     unchanged. With alpha = 1 and no sources the equations are pimpleFoam's.
 
+    PIMPLE entry (system/fvSolution), printed in the log:
+    \table
+        Property | Description                               | Required | Default
+        ddtCorr  | ddt flux correction in the pressure equation | no    | yes
+    \endtable
+
     \heading Required fields
     \plaintable
         U       | Velocity [m/s]
@@ -89,7 +95,58 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
+    // A restart: the nut that was read is the uninterrupted run's. validate()
+    // evaluates it once more, and the Newton iteration of Spalding's wall
+    // function (nutUSpaldingWallFunction) starts from the current nut_w:
+    // with its default tolerance 0.01 the restarted nut_w moved by 6e-6 and
+    // U by 7e-9 relative one step after the restart. Keep the read nut
+    // (validate() recomputes the internal field bit for bit from k, omega
+    // and U; == also sets the fixed-value wall patches).
+    const word nutName(IOobject::groupName("nut", U.group()));
+    autoPtr<volScalarField> nutRead;
+    if (runTime.timeIndex() > 0 && mesh.foundObject<volScalarField>(nutName))
+    {
+        nutRead.reset
+        (
+            new volScalarField
+            (
+                "nutRead",
+                mesh.lookupObject<volScalarField>(nutName)
+            )
+        );
+    }
+
     turbulence->validate();
+
+    if (nutRead.valid())
+    {
+        mesh.lookupObjectRef<volScalarField>(nutName) == nutRead();
+        nutRead.clear();
+    }
+
+    // A restart: the coefficients of k's mixed patches (valueFraction and
+    // refValue of turbulentIntensityKineticEnergyInlet, inletOutlet) are not
+    // written, they start as 0 (zero gradient). kOmegaSST::correct() takes
+    // fvc::grad(k) for F1 before its k equation updates them, so the
+    // restarted run's first step saw a zero normal gradient of k on the
+    // inlet: k differed by 2e-9, nut by 4e-10 and omega by 2e-13 one step
+    // after the restart, then the grains amplified it (tests/cases/
+    // efaRestart). Updating them here, from the read fields as the
+    // uninterrupted run did at the end of the written step, makes U, p,
+    // phi, k, omega and nut one step after a restart bit for bit those of
+    // the uninterrupted run. The values are unchanged (they were written
+    // after the same evaluation). omega and epsilon are not touched: their
+    // models update their boundary conditions first (the wall functions
+    // need the model's G field, which exists only inside correct()).
+    if (runTime.timeIndex() > 0)
+    {
+        const word kName(IOobject::groupName("k", U.group()));
+        if (mesh.foundObject<volScalarField>(kName))
+        {
+            mesh.lookupObjectRef<volScalarField>(kName)
+               .correctBoundaryConditions();
+        }
+    }
 
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
