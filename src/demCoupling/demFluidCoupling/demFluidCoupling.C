@@ -9,6 +9,13 @@ License
     This file is part of efaDemFoam, distributed under the terms of the GNU
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
+Description
+    Over 500 lines because it is one class's member functions in the order
+    of one coupled step (locate, void fraction, exchange, grain forces,
+    report); its models (void fraction, fluid forces, dispersion) are
+    classes of their own. Splitting the replicated-DEM gathers off belongs
+    to the decomposed DEM (issue 17).
+
 \*---------------------------------------------------------------------------*/
 
 #include "demFluidCoupling.H"
