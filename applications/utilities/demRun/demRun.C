@@ -50,7 +50,7 @@ int main(int argc, char *argv[])
 {
     argList::addNote("DEM-only run of T seconds of a demCloudProperties case");
     argList::validArgs.append("T");
-    demCase::addOptions();
+    argList::addBoolOption("noMesh", "run without constant/polyMesh");
 
     #include "setRootCase.H"
 

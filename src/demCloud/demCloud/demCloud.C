@@ -135,6 +135,12 @@ void Foam::demCloud::checkTimeStep() const
 
 void Foam::demCloud::buildLists()
 {
+    if (decomp_.valid())
+    {
+        // Migration, halo and lists (collective)
+        redistribute(false);
+        return;
+    }
     pairConstValid_ = false;
     neighbours_.build
     (
@@ -150,6 +156,15 @@ void Foam::demCloud::buildLists()
 
 bool Foam::demCloud::needRebuild() const
 {
+    if (decomp_.valid())
+    {
+        // The processors build together (one bool reduce per step)
+        return returnReduce
+        (
+            neighbours_.needRebuild(x_, walls_, skin_),
+            orOp<bool>()
+        );
+    }
     return neighbours_.needRebuild(x_, walls_, skin_);
 }
 
@@ -162,6 +177,19 @@ void Foam::demCloud::compact(const UList<bool>& keep)
     if (k == n)
     {
         return;
+    }
+    if (decomp_.valid())
+    {
+        label nKept = 0;
+        for (label i = 0; i < nOwned_; ++i)
+        {
+            if (keep[i])
+            {
+                ++nKept;
+            }
+        }
+        decomp_->compact(oldToNew, nOwned_);
+        nOwned_ = nKept;
     }
 
     // The coupling arrays (if sized by the storage)
@@ -196,7 +224,35 @@ void Foam::demCloud::removeParticles()
     }
     boolList keep;
     scalar mass = 0;
-    const label count = removal_.select(x_, mass_, keep, mass);
+    label count = removal_.select(x_, mass_, keep, mass);
+    if (decomp_.valid())
+    {
+        // The ghosts go with their owner (the same criterion on the same
+        // position); the owned ones are counted, over the processors
+        count = 0;
+        mass = 0;
+        for (label i = 0; i < nOwned_; ++i)
+        {
+            if (!keep[i])
+            {
+                ++count;
+                mass += mass_[i];
+            }
+        }
+        reduce(count, sumOp<label>());
+        if (count == 0)
+        {
+            return;
+        }
+        reduce(mass, sumOp<scalar>());
+        compact(keep);
+        removal_.record
+        (
+            time_, name_, demTime_, count, mass,
+            returnReduce(nOwned_, sumOp<label>())
+        );
+        return;
+    }
     if (count == 0)
     {
         return;
@@ -306,6 +362,8 @@ Foam::demCloud::demCloud
         );
     }
 
+    readDecompositionSwitch();
+
     if (!readCloud(runTime.timeName()))
     {
         fileName file;
@@ -347,6 +405,11 @@ Foam::demCloud::demCloud
         << walls_.size() << " wall elements (" << walls_.names().size()
         << " walls), DEM step " << deltaT_ << " s, skin " << skin_ << " m"
         << endl;
+
+    if (decomposedMode_)
+    {
+        setupDecomposition();
+    }
 }
 
 
@@ -359,6 +422,13 @@ Foam::label Foam::demCloud::addParticle
     const scalar rho
 )
 {
+    if (decomp_.valid())
+    {
+        FatalErrorInFunction
+            << "demCloud " << name_ << ": grains cannot be added to a"
+            << " decomposed cloud (decomposition decomposed)"
+            << exit(FatalError);
+    }
     const label id = nextId_;
     append(id, id, x, d, rho);
     ++initialCount_;
@@ -380,6 +450,13 @@ void Foam::demCloud::setFrozen(const label i, const bool f)
 
 void Foam::demCloud::removeFlagged(const UList<bool>& flag)
 {
+    if (decomp_.valid())
+    {
+        FatalErrorInFunction
+            << "demCloud " << name_ << ": grains cannot be removed by flag"
+            << " from a decomposed cloud (decomposition decomposed)"
+            << exit(FatalError);
+    }
     List<bool> keep(size());
     forAll(keep, i)
     {
@@ -467,7 +544,15 @@ void Foam::demCloud::evolve(const label nSubSteps)
     removeParticles();
     resizeCoupling();
 
-    if (frozenAll_ || size() == 0)
+    if
+    (
+        frozenAll_
+     || (
+            decomp_.valid()
+          ? returnReduce(nOwned_, sumOp<label>()) == 0
+          : size() == 0
+        )
+    )
     {
         demTime_ += nSubSteps*deltaT_;
         stepIndex_ += nSubSteps;
@@ -534,6 +619,10 @@ void Foam::demCloud::evolve(const label nSubSteps)
         {
             buildLists();
         }
+        else if (decomp_.valid())
+        {
+            refreshGhosts();
+        }
 
         computeForces(dt);
 
@@ -564,6 +653,24 @@ void Foam::demCloud::evolve(const label nSubSteps)
 
         demTime_ += dt;
         ++stepIndex_;
+    }
+
+    if (decomp_.valid())
+    {
+        // The counters over the processors (three scalar reduces per call)
+        nContactsGlobal_ = returnReduce(nContacts_, sumOp<label>());
+        nWallContactsGlobal_ = returnReduce(nWallContacts_, sumOp<label>());
+        const label nBrokenNow =
+            returnReduce(nBrokenBonds_ - nBroken0, sumOp<label>());
+        if (nBrokenNow > 0)
+        {
+            nBrokenBondsGlobal_ += nBrokenNow;
+            Info<< "demCloud " << name_ << ": " << nBrokenNow
+                << " bonds broken by t = " << demTime_ << " s; broken since"
+                << " the start " << nBrokenBondsGlobal_ << ", intact "
+                << returnReduce(nBonds(), sumOp<label>()) << endl;
+        }
+        return;
     }
 
     if (nBrokenBonds_ > nBroken0)

@@ -127,6 +127,7 @@ SourceFiles
     demCloudDiagnostics.C
     demCloudStartChecks.C
     demCloudBonds.C
+    demCloudDecomposed.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -145,6 +146,7 @@ SourceFiles
 #include "neighbourList.H"
 #include "grainRemoval.H"
 #include "timeStepCheck.H"
+#include "demDecomposition.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -306,6 +308,35 @@ private:
             void writeBondState(const word& instance) const;
             void readBondState(const word& instance);
 
+        // The decomposed cloud (demCloudDecomposed.C)
+
+            //- decomposition decomposed (else replicated)
+            bool decomposedMode_ = false;
+
+            //- The slabs, the halo and its exchange (decomposed only)
+            autoPtr<demDecomposition> decomp_;
+
+            //- Grains owned here: [0, nOwned_), the ghosts after them
+            label nOwned_ = 0;
+
+            //- Global counters of the last evolve (decomposed)
+            label nContactsGlobal_ = 0;
+            label nWallContactsGlobal_ = 0;
+            label nBrokenBondsGlobal_ = 0;
+
+            //- Read the 'decomposition' switch (FatalIOError on a bad word)
+            void readDecompositionSwitch();
+
+            //- Make the decomposition (every processor holds every grain)
+            void setupDecomposition();
+
+            //- Migrate, send the halo and build the lists (initial: every
+            //  processor holds every grain and keeps its own)
+            void redistribute(const bool initial);
+
+            //- The ghosts' positions and velocities from their owners
+            void refreshGhosts();
+
         // Read and start checks (demCloudIO.C)
 
             //- Set by the coupling: the state is written as that of a
@@ -372,7 +403,8 @@ private:
         //- Remove grains by the removal criteria; log
         void removeParticles();
 
-        //- Compact the storage keeping the particles flagged true
+        //- Compact the storage keeping the particles flagged true (and
+        //  the halo lists of a decomposed cloud)
         void compact(const UList<bool>& keep);
 
         //- Read the cloud from the time folder; false if absent
@@ -457,6 +489,16 @@ public:
                 return x_.size();
             }
 
+            //- Number of grains owned here (size() less the ghosts of a
+            //  decomposed cloud; the storage indices [0, nOwned()))
+            label nOwned() const
+            {
+                return decomp_.valid() ? nOwned_ : x_.size();
+            }
+
+            //- Is the cloud decomposed (decomposition decomposed)?
+            bool decomposed() const { return decomp_.valid(); }
+
             const UList<vector>& position() const { return x_; }
             const UList<vector>& velocity() const { return v_; }
             const UList<vector>& omega() const { return omega_; }
@@ -525,10 +567,17 @@ public:
             void evolve(const label nSubSteps);
 
             //- Number of particle-particle contacts (last step)
-            label nContacts() const { return nContacts_; }
+            label nContacts() const
+            {
+                return decomp_.valid() ? nContactsGlobal_ : nContacts_;
+            }
 
             //- Number of particle-wall contacts (last step)
-            label nWallContacts() const { return nWallContacts_; }
+            label nWallContacts() const
+            {
+                return
+                    decomp_.valid() ? nWallContactsGlobal_ : nWallContacts_;
+            }
 
             //- Grains removed since the start (of this run or restart)
             label nRemoved() const { return removal_.nRemoved(); }
@@ -546,7 +595,10 @@ public:
             label nBonds() const;
 
             //- Bonds broken since the start (of this run or restart)
-            label nBrokenBonds() const { return nBrokenBonds_; }
+            label nBrokenBonds() const
+            {
+                return decomp_.valid() ? nBrokenBondsGlobal_ : nBrokenBonds_;
+            }
 
             //- The prescribed motion (null if none)
             const prescribedMotion* motion() const { return motion_.get(); }

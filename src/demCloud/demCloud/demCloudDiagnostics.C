@@ -20,10 +20,12 @@ Description
 
 Foam::label Foam::demCloud::nBonds() const
 {
+    // A pair counted on the processor of its lower-id grain (decomposed)
+    const label nOwn = nOwned();
     label n = 0;
     for (const pairEntry& p : pairs_)
     {
-        if (p.history.bond == contactHistory::bondState::intact)
+        if (p.history.bond == contactHistory::bondState::intact && p.i < nOwn)
         {
             ++n;
         }

@@ -102,6 +102,9 @@ void Foam::demCloud::pairLoop
     const pairConstants* __restrict__ pc = pairConst_.cdata();
     pairEntry* __restrict__ pe = pairs_.data();
     const label np = pairs_.size();
+    // A pair is counted on the processor of its lower-id grain i
+    // (decomposed: a pair across a boundary is on both)
+    const label nOwn = nOwned();
 
     label nc = 0;
     for (label k = 0; k < np; ++k)
@@ -143,11 +146,11 @@ void Foam::demCloud::pairLoop
         f[j] -= cf.force;
         t[i] += cf.torqueI;
         t[j] += cf.torqueJ;
-        if (g.overlap > 0)
+        if (g.overlap > 0 && i < nOwn)
         {
             ++nc;
         }
-        if (bonded && h.bond != contactHistory::bondState::intact)
+        if (bonded && h.bond != contactHistory::bondState::intact && i < nOwn)
         {
             ++nBrokenBonds_;
         }

@@ -233,7 +233,7 @@ void Foam::demCloud::write(const word& inst) const
         state.add("removedMass", removal_.removedMass());
         state.add("initialCount", initialCount_);
         state.add("frozenAll", frozenAll_);
-        state.add("size", n);
+        state.add("size", decomp_.valid() ? nOwned_ : n);
         // the number of processors that share the grains of
         // lagrangian/<name> (readCloud: who wrote the files) and whether a
         // coupled run wrote them (its start checks are not repeated at

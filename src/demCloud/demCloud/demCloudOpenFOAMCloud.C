@@ -153,6 +153,12 @@ Foam::labelList Foam::demCloud::ownedGrains(labelList& cells) const
     {
         return identity(n);
     }
+    if (decomp_.valid())
+    {
+        // The decomposed cloud: each processor writes the grains it owns
+        cells.setSize(nOwned_);
+        return identity(nOwned_);
+    }
 
     // The lowest processor whose mesh holds the centre owns the grain; a
     // grain in no processor's mesh belongs to the master

@@ -266,6 +266,50 @@ void Foam::grainField<Type>::gatherAll()
 
 
 template<class Type>
+void Foam::grainField<Type>::packValues
+(
+    Ostream& os,
+    const labelUList& sel
+) const
+{
+    // label, bool, scalar, vector: contiguous, sent as raw bytes
+    List<Type> values(sel.size());
+    forAll(sel, k)
+    {
+        values[k] = (*this)[sel[k]];
+    }
+    if (values.size())
+    {
+        os.write
+        (
+            reinterpret_cast<const char*>(values.cdata()),
+            std::streamsize(values.size()*sizeof(Type))
+        );
+    }
+}
+
+
+template<class Type>
+void Foam::grainField<Type>::unpackValues(Istream& is, const label n)
+{
+    if (n <= 0)
+    {
+        return;
+    }
+    List<Type> values(n);
+    is.read
+    (
+        reinterpret_cast<char*>(values.data()),
+        std::streamsize(n*sizeof(Type))
+    );
+    for (const Type& v : values)
+    {
+        this->append(v);
+    }
+}
+
+
+template<class Type>
 Foam::string Foam::grainField<Type>::fault
 (
     const label i,

@@ -59,6 +59,8 @@ SourceFiles
 #include "DynamicList.H"
 #include "vector.H"
 #include "fileName.H"
+#include "Istream.H"
+#include "Ostream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -175,6 +177,14 @@ public:
         //  processor order
         virtual void gatherAll() = 0;
 
+        //- Write the values of the grains sel into a binary stream (raw
+        //  bytes: the migration and halo of a decomposed cloud)
+        virtual void packValues(Ostream& os, const labelUList& sel) const = 0;
+
+        //- Append n values read from a binary stream written by
+        //  packValues
+        virtual void unpackValues(Istream& is, const label n) = 0;
+
         //- The fault of grain i ("" if none): not finite, not positive,
         //  an index outside [0, nIndex) (indexSource: what sets nIndex)
         virtual string fault
@@ -245,6 +255,8 @@ public:
             const labelUList& sel
         ) const;
         virtual void gatherAll();
+        virtual void packValues(Ostream& os, const labelUList& sel) const;
+        virtual void unpackValues(Istream& is, const label n);
         virtual string fault
         (
             const label i,

@@ -196,6 +196,32 @@ void Foam::grainStorage::gatherGrains()
 }
 
 
+void Foam::grainStorage::packGrains
+(
+    Ostream& os,
+    const labelUList& sel
+) const
+{
+    os << label(sel.size());
+    for (const grainFieldBase* f : fields_)
+    {
+        f->packValues(os, sel);
+    }
+}
+
+
+Foam::label Foam::grainStorage::unpackGrains(Istream& is)
+{
+    label n = 0;
+    is >> n;
+    for (grainFieldBase* f : fields_)
+    {
+        f->unpackValues(is, n);
+    }
+    return n;
+}
+
+
 void Foam::grainStorage::checkGrains
 (
     const fileName& dir,

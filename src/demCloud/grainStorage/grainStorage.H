@@ -149,6 +149,14 @@ public:
             //  concatenated in processor order
             void gatherGrains();
 
+            //- Write the grains sel (every field, derived ones too) into a
+            //  binary stream: their count, then each field's raw values
+            void packGrains(Ostream& os, const labelUList& sel) const;
+
+            //- Append the grains of a stream written by packGrains;
+            //  returns their number
+            label unpackGrains(Istream& is);
+
             //- FatalIOError naming dir/<field> and the grain on the first
             //  value no grain can have (see grainField); nIndex: the range
             //  of the index fields, indexSource: what sets it

@@ -14,6 +14,7 @@ License
 #include "neighbourList.H"
 #include "demWalls.H"
 #include "boundBox.H"
+#include "ListOps.H"
 #include <algorithm>
 #include <vector>
 
@@ -34,6 +35,135 @@ Foam::neighbourList::neighbourList()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::neighbourList::findPairs
+(
+    const UList<vector>& x,
+    const UList<scalar>& d,
+    const UList<bool>& frozen,
+    const labelUList& movingGrains,
+    const scalar skin,
+    const labelUList& key,
+    const label nOwned,
+    DynamicList<pairEntry>& newPairs
+)
+{
+    const label n = x.size();
+    // serial (key empty): the storage indices order the pairs
+    const bool serial = key.empty();
+
+    // Grid over the bounding box of the particles
+    scalar dMax = 0;
+    boundBox bb(x[0], x[0]);
+    forAll(x, i)
+    {
+        bb.add(x[i]);
+        dMax = max(dMax, d[i]);
+    }
+    scalar h = dMax + skin;
+    const vector span(bb.span());
+    label nx, ny, nz;
+    for (;;)
+    {
+        nx = max(label(1), label(span.x()/h) + 1);
+        ny = max(label(1), label(span.y()/h) + 1);
+        nz = max(label(1), label(span.z()/h) + 1);
+        // Bound the memory and the clearing cost for sparse clouds
+        if (scalar(nx)*ny*nz <= 8.0*n + 64)
+        {
+            break;
+        }
+        h *= 1.25;
+    }
+    const label nCells = nx*ny*nz;
+    cellHead_.setSize(nCells);
+    cellHead_ = -1;
+    cellNext_.setSize(n);
+
+    const point& lo = bb.min();
+    labelList cellOf(n);
+    // Insert in reverse so that each cell's list runs in ascending i
+    for (label i = n - 1; i >= 0; --i)
+    {
+        const vector r(x[i] - lo);
+        const label ix = min(nx - 1, label(r.x()/h));
+        const label iy = min(ny - 1, label(r.y()/h));
+        const label iz = min(nz - 1, label(r.z()/h));
+        const label c = (ix*ny + iy)*nz + iz;
+        cellOf[i] = c;
+        cellNext_[i] = cellHead_[c];
+        cellHead_[c] = i;
+    }
+
+    // Frozen pairs are skipped unless one grain has a prescribed motion
+    std::vector<char> moving(size_t(n), 0);
+    for (const label i : movingGrains)
+    {
+        moving[i] = 1;
+    }
+
+    DynamicList<label> cand(64);
+    for (label i = 0; i < n; ++i)
+    {
+        const label c = cellOf[i];
+        const label iz = c % nz;
+        const label iy = (c/nz) % ny;
+        const label ix = c/(ny*nz);
+        const scalar Ri = 0.5*d[i];
+        cand.clear();
+        for (label ax = max(ix - 1, label(0)); ax <= min(ix + 1, nx - 1); ++ax)
+        for (label ay = max(iy - 1, label(0)); ay <= min(iy + 1, ny - 1); ++ay)
+        for (label az = max(iz - 1, label(0)); az <= min(iz + 1, nz - 1); ++az)
+        {
+            for
+            (
+                label j = cellHead_[(ax*ny + ay)*nz + az];
+                j >= 0;
+                j = cellNext_[j]
+            )
+            {
+                if
+                (
+                    (serial ? j <= i : key[j] <= key[i])
+                 || (frozen[i] && frozen[j] && !moving[i] && !moving[j])
+                 || (i >= nOwned && j >= nOwned)
+                )
+                {
+                    continue;
+                }
+                const scalar cut = Ri + 0.5*d[j] + skin;
+                if (magSqr(x[i] - x[j]) < cut*cut)
+                {
+                    cand.append(j);
+                }
+            }
+        }
+        if (serial)
+        {
+            std::sort(cand.begin(), cand.end());
+        }
+        else
+        {
+            std::sort
+            (
+                cand.begin(),
+                cand.end(),
+                [&](const label a, const label b)
+                {
+                    return key[a] < key[b];
+                }
+            );
+        }
+        for (const label j : cand)
+        {
+            pairEntry p;
+            p.i = i;
+            p.j = j;
+            newPairs.append(p);
+        }
+    }
+}
+
+
 void Foam::neighbourList::build
 (
     const UList<vector>& x,
@@ -51,100 +181,7 @@ void Foam::neighbourList::build
 
     if (n > 0)
     {
-        // Grid over the bounding box of the particles
-        scalar dMax = 0;
-        boundBox bb(x[0], x[0]);
-        forAll(x, i)
-        {
-            bb.add(x[i]);
-            dMax = max(dMax, d[i]);
-        }
-        scalar h = dMax + skin;
-        const vector span(bb.span());
-        label nx, ny, nz;
-        for (;;)
-        {
-            nx = max(label(1), label(span.x()/h) + 1);
-            ny = max(label(1), label(span.y()/h) + 1);
-            nz = max(label(1), label(span.z()/h) + 1);
-            // Bound the memory and the clearing cost for sparse clouds
-            if (scalar(nx)*ny*nz <= 8.0*n + 64)
-            {
-                break;
-            }
-            h *= 1.25;
-        }
-        const label nCells = nx*ny*nz;
-        cellHead_.setSize(nCells);
-        cellHead_ = -1;
-        cellNext_.setSize(n);
-
-        const point& lo = bb.min();
-        labelList cellOf(n);
-        // Insert in reverse so that each cell's list runs in ascending i
-        for (label i = n - 1; i >= 0; --i)
-        {
-            const vector r(x[i] - lo);
-            const label ix = min(nx - 1, label(r.x()/h));
-            const label iy = min(ny - 1, label(r.y()/h));
-            const label iz = min(nz - 1, label(r.z()/h));
-            const label c = (ix*ny + iy)*nz + iz;
-            cellOf[i] = c;
-            cellNext_[i] = cellHead_[c];
-            cellHead_[c] = i;
-        }
-
-        // Frozen pairs are skipped unless one grain has a prescribed motion
-        std::vector<char> moving(size_t(n), 0);
-        for (const label i : movingGrains)
-        {
-            moving[i] = 1;
-        }
-
-        DynamicList<label> cand(64);
-        for (label i = 0; i < n; ++i)
-        {
-            const label c = cellOf[i];
-            const label iz = c % nz;
-            const label iy = (c/nz) % ny;
-            const label ix = c/(ny*nz);
-            const scalar Ri = 0.5*d[i];
-            cand.clear();
-            for (label ax = max(ix - 1, label(0)); ax <= min(ix + 1, nx - 1); ++ax)
-            for (label ay = max(iy - 1, label(0)); ay <= min(iy + 1, ny - 1); ++ay)
-            for (label az = max(iz - 1, label(0)); az <= min(iz + 1, nz - 1); ++az)
-            {
-                for
-                (
-                    label j = cellHead_[(ax*ny + ay)*nz + az];
-                    j >= 0;
-                    j = cellNext_[j]
-                )
-                {
-                    if
-                    (
-                        j <= i
-                     || (frozen[i] && frozen[j] && !moving[i] && !moving[j])
-                    )
-                    {
-                        continue;
-                    }
-                    const scalar cut = Ri + 0.5*d[j] + skin;
-                    if (magSqr(x[i] - x[j]) < cut*cut)
-                    {
-                        cand.append(j);
-                    }
-                }
-            }
-            std::sort(cand.begin(), cand.end());
-            for (const label j : cand)
-            {
-                pairEntry p;
-                p.i = i;
-                p.j = j;
-                newPairs.append(p);
-            }
-        }
+        findPairs(x, d, frozen, movingGrains, skin, labelUList(), n, newPairs);
 
         // Walls: every element within reach
         const UList<demWalls::element>& elems = walls.elements();
@@ -255,6 +292,264 @@ void Foam::neighbourList::build
         wallTravel0_[walli] = walls.travelled(walli);
     }
     valid_ = true;
+}
+
+
+void Foam::neighbourList::keyedLists
+(
+    const labelUList& key,
+    DynamicList<pairEntry>& pairs,
+    DynamicList<wallEntry>& walls
+) const
+{
+    pairs.setSize(pairs_.size());
+    forAll(pairs_, k)
+    {
+        pairs[k] = pairs_[k];
+        pairs[k].i = key[pairs_[k].i];
+        pairs[k].j = key[pairs_[k].j];
+    }
+    walls.setSize(wallPairs_.size());
+    forAll(wallPairs_, k)
+    {
+        walls[k] = wallPairs_[k];
+        walls[k].i = key[wallPairs_[k].i];
+    }
+}
+
+
+void Foam::neighbourList::sortKeyed
+(
+    DynamicList<pairEntry>& pairs,
+    DynamicList<wallEntry>& walls
+)
+{
+    // By key, then one entry per key (copies of a cross pair held by two
+    // processors are equal: both computed it from the same grains)
+    std::stable_sort
+    (
+        pairs.begin(),
+        pairs.end(),
+        [](const pairEntry& a, const pairEntry& b)
+        {
+            return a.i < b.i || (a.i == b.i && a.j < b.j);
+        }
+    );
+    label np = 0;
+    forAll(pairs, k)
+    {
+        if
+        (
+            np == 0
+         || pairs[k].i != pairs[np - 1].i
+         || pairs[k].j != pairs[np - 1].j
+        )
+        {
+            pairs[np++] = pairs[k];
+        }
+    }
+    pairs.setSize(np);
+    std::stable_sort
+    (
+        walls.begin(),
+        walls.end(),
+        [](const wallEntry& a, const wallEntry& b)
+        {
+            return a.i < b.i || (a.i == b.i && a.w < b.w);
+        }
+    );
+    label nw = 0;
+    forAll(walls, k)
+    {
+        if
+        (
+            nw == 0
+         || walls[k].i != walls[nw - 1].i
+         || walls[k].w != walls[nw - 1].w
+        )
+        {
+            walls[nw++] = walls[k];
+        }
+    }
+    walls.setSize(nw);
+}
+
+
+Foam::label Foam::neighbourList::buildDecomposed
+(
+    const UList<vector>& x,
+    const UList<scalar>& d,
+    const UList<bool>& frozen,
+    const labelUList& movingGrains,
+    const demWalls& walls,
+    const scalar skin,
+    const labelUList& key,
+    const label nOwned,
+    const UList<pairEntry>& oldPairs,
+    const UList<wallEntry>& oldWalls
+)
+{
+    const label n = x.size();
+    ++nRebuilds_;
+    DynamicList<pairEntry> newPairs(max(pairs_.size(), 8*n));
+    DynamicList<wallEntry> newWalls(max(wallPairs_.size(), n));
+
+    if (n > 0)
+    {
+        findPairs(x, d, frozen, movingGrains, skin, key, nOwned, newPairs);
+
+        // Walls: every element within reach of an owned grain
+        const UList<demWalls::element>& elems = walls.elements();
+        for (label i = 0; i < nOwned; ++i)
+        {
+            if (frozen[i])
+            {
+                continue;
+            }
+            const scalar reach = 0.5*d[i] + skin;
+            vector wp, wn;
+            bool interior;
+            forAll(elems, w)
+            {
+                if (walls.near(elems[w], x[i], reach, wp, wn, interior))
+                {
+                    wallEntry e;
+                    e.i = i;
+                    e.w = w;
+                    newWalls.append(e);
+                }
+            }
+        }
+    }
+
+    // The order of the serial list: by the keys (the ids)
+    auto keyLess = [&](const pairEntry& a, const pairEntry& b)
+    {
+        return
+            key[a.i] < key[b.i]
+         || (key[a.i] == key[b.i] && key[a.j] < key[b.j]);
+    };
+    std::sort(newPairs.begin(), newPairs.end(), keyLess);
+
+    // Local index of a key (an id): binary search in the sorted keys
+    labelList order;
+    sortedOrder(key, order);
+    auto indexOf = [&](const label k) -> label
+    {
+        const auto it = std::lower_bound
+        (
+            order.begin(),
+            order.end(),
+            k,
+            [&](const label a, const label b) { return key[a] < b; }
+        );
+        return (it != order.end() && key[*it] == k) ? *it : -1;
+    };
+
+    // Carry the history over (oldPairs keyed by the ids, sorted, unique)
+    std::vector<char> carried(size_t(oldPairs.size()), 0);
+    {
+        label k = 0;
+        for (pairEntry& p : newPairs)
+        {
+            const label a = key[p.i];
+            const label b = key[p.j];
+            while
+            (
+                k < oldPairs.size()
+             && (oldPairs[k].i < a || (oldPairs[k].i == a && oldPairs[k].j < b))
+            )
+            {
+                ++k;
+            }
+            if (k < oldPairs.size() && oldPairs[k].i == a && oldPairs[k].j == b)
+            {
+                p.history = oldPairs[k].history;
+                carried[k] = 1;
+            }
+        }
+    }
+
+    // An intact bond stays in the list beyond the skin if one of its
+    // grains is owned here; its partner must be here (a ghost at least)
+    label nLost = 0;
+    const label nNew = newPairs.size();
+    forAll(oldPairs, q)
+    {
+        if
+        (
+            carried[q]
+         || oldPairs[q].history.bond != contactHistory::bondState::intact
+        )
+        {
+            continue;
+        }
+        const label i = indexOf(oldPairs[q].i);
+        const label j = indexOf(oldPairs[q].j);
+        const bool ownI = i >= 0 && i < nOwned;
+        const bool ownJ = j >= 0 && j < nOwned;
+        if (!ownI && !ownJ)
+        {
+            continue;
+        }
+        if (i < 0 || j < 0)
+        {
+            ++nLost;
+            continue;
+        }
+        pairEntry p = oldPairs[q];
+        p.i = i;
+        p.j = j;
+        newPairs.append(p);
+    }
+    if (newPairs.size() > nNew)
+    {
+        std::sort(newPairs.begin(), newPairs.end(), keyLess);
+    }
+
+    // The wall histories (oldWalls keyed by the ids, sorted)
+    {
+        std::sort
+        (
+            newWalls.begin(),
+            newWalls.end(),
+            [&](const wallEntry& a, const wallEntry& b)
+            {
+                return
+                    key[a.i] < key[b.i]
+                 || (key[a.i] == key[b.i] && a.w < b.w);
+            }
+        );
+        label k = 0;
+        for (wallEntry& p : newWalls)
+        {
+            const label a = key[p.i];
+            while
+            (
+                k < oldWalls.size()
+             && (oldWalls[k].i < a || (oldWalls[k].i == a && oldWalls[k].w < p.w))
+            )
+            {
+                ++k;
+            }
+            if (k < oldWalls.size() && oldWalls[k].i == a && oldWalls[k].w == p.w)
+            {
+                p.history = oldWalls[k].history;
+            }
+        }
+    }
+
+    pairs_.transfer(newPairs);
+    wallPairs_.transfer(newWalls);
+
+    x0_ = x;
+    wallTravel0_.setSize(walls.names().size());
+    forAll(wallTravel0_, walli)
+    {
+        wallTravel0_[walli] = walls.travelled(walli);
+    }
+    valid_ = true;
+    return nLost;
 }
 
 

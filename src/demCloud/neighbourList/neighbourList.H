@@ -108,6 +108,26 @@ private:
         labelList cellNext_;
 
 
+    // Private Member Functions
+
+        //- The grain pairs closer than R_i + R_j + skin (linked cells), for
+        //  each grain i in storage order its partners j in ascending
+        //  order: of the storage index (key empty: j > i) or of key
+        //  (key[j] > key[i]; pairs of two grains at or beyond nOwned, two
+        //  ghosts, skipped)
+        void findPairs
+        (
+            const UList<vector>& x,
+            const UList<scalar>& d,
+            const UList<bool>& frozen,
+            const labelUList& moving,
+            const scalar skin,
+            const labelUList& key,
+            const label nOwned,
+            DynamicList<pairEntry>& newPairs
+        );
+
+
 public:
 
     // Constructors
@@ -145,6 +165,44 @@ public:
             const labelUList& moving,
             const demWalls& walls,
             const scalar skin
+        );
+
+        //- The decomposed cloud's build (demCloud, decomposition
+        //  decomposed): the grains [0, nOwned) owned, the others ghosts;
+        //  the pairs with an owned grain, the wall pairs of the owned
+        //  grains, ordered by the keys (the ids: the order of the serial
+        //  list, so that a grain's force is summed in the serial order);
+        //  the history carried over from oldPairs, oldWalls (keyed by the
+        //  ids, sorted and unique: sortKeyed). Returns the number of
+        //  intact bonds of an owned grain whose partner is not here (0
+        //  unless a bond stretched beyond the halo)
+        label buildDecomposed
+        (
+            const UList<vector>& x,
+            const UList<scalar>& d,
+            const UList<bool>& frozen,
+            const labelUList& moving,
+            const demWalls& walls,
+            const scalar skin,
+            const labelUList& key,
+            const label nOwned,
+            const UList<pairEntry>& oldPairs,
+            const UList<wallEntry>& oldWalls
+        );
+
+        //- The lists with the storage indices replaced by key (the ids)
+        void keyedLists
+        (
+            const labelUList& key,
+            DynamicList<pairEntry>& pairs,
+            DynamicList<wallEntry>& walls
+        ) const;
+
+        //- Sort keyed lists by key, one entry per key
+        static void sortKeyed
+        (
+            DynamicList<pairEntry>& pairs,
+            DynamicList<wallEntry>& walls
         );
 
         //- Has a grain moved (or a wall travelled) more than skin/2
