@@ -99,7 +99,16 @@ Usage
         initialParticles | x y z d [rho] table                  | no  |
         density          | grain density if not in the table, > 0 | no  | 2650
         prescribedMotion | grains moved, not integrated (see prescribedMotion) | no |
+        decomposition    | replicated (every processor every grain) or decomposed (demDecomposition: DEM only) | no | replicated
+        decompositionDirection | axis of the slabs of a decomposed cloud | no | x
+        haloWidth        | halo of a decomposed cloud [m]       | no | d_max + skin
     \endtable
+
+    Decomposed (demCloudDecomposed.C, demDecomposition): each processor
+    integrates the grains of its slab, with ghosts of its neighbours'
+    grains within the halo; bit for bit the serial run
+    (tests/cases/decomposedDem). Not yet with the fluid coupling,
+    prescribedMotion, addParticle or removeFlagged (FatalError).
 
     Bonds (cementedBond, parallelBond): cement() bonds the touching pairs
     once; an intact bonded pair stays in the neighbour list whatever its

@@ -517,6 +517,18 @@ Foam::demFluidCoupling::demFluidCoupling
             << exit(FatalIOError);
     }
 
+    // The decomposed cloud is DEM only so far (issue 17, item 4, stage 2
+    // not done: the per-grain coupling arrays do not migrate, the exchange
+    // assumes every grain on every processor; doc/decomposedDem.md)
+    if (cloud.decomposed())
+    {
+        FatalIOErrorInFunction(cloud.dict())
+            << "Entry 'decomposition decomposed' in " << cloud.dict().name()
+            << ": the fluid coupling does not support the decomposed cloud"
+            << " yet (DEM-only runs do): use 'decomposition replicated'"
+            << nl << exit(FatalIOError);
+    }
+
     // The checks of a coupled start (no grain, grains outside the domain,
     // overlaps; not repeated at a restart), then the cloud is written as
     // that of a coupled run
