@@ -447,6 +447,26 @@ private:
             const labelUList& cellOf
         ) const;
 
+        //- The contact history of a cloud written decomposed: every
+        //  processor's files (parallel: gathered; serial: processor0 ..
+        //  nWriters-1's files), sorted by the pair ids, one entry per pair
+        //  (demCloudRead.C)
+        void gatherDecomposedHistory
+        (
+            const word& instance,
+            const label nWriters,
+            List<label>& pairIds,
+            List<vector>& shear,
+            List<vector>& rolling,
+            List<scalar>& chi,
+            List<label>& bonds,
+            List<label>& wallIds,
+            List<vector>& wallShear,
+            List<vector>& wallRolling,
+            List<scalar>& wallChi,
+            List<label>& wallBonds
+        ) const;
+
         //- Read particles from the initialParticles table
         void readInitialParticles(const fileName& file);
 

@@ -240,6 +240,12 @@ void Foam::demCloud::write(const word& inst) const
         // a restart)
         state.add("nProcs", Pstream::nProcs());
         state.add("coupled", coupled_);
+        // a decomposed cloud: each processor wrote the history of its own
+        // grains' pairs (readCloud gathers them); absent: replicated
+        if (decomp_.valid())
+        {
+            state.add("decomposed", true);
+        }
         dictionary wd;
         forAll(walls_.names(), walli)
         {

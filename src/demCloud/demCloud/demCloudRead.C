@@ -27,6 +27,8 @@ Description
 #include "IOField.H"
 #include "OStringStream.H"
 #include <sstream>
+#include <algorithm>
+#include <initializer_list>
 
 // * * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -407,6 +409,18 @@ bool Foam::demCloud::readCloud(const word& instance)
     readField(time_, instance, uniformLocal, "wallBondChi", wallChi);
     readField(time_, instance, uniformLocal, "wallBond", wallBonds);
 
+    // A decomposed cloud's history: each processor wrote its own grains'
+    // pairs (a pair across a boundary by both): all of them, sorted by the
+    // ids, one entry per pair
+    if (state.getOrDefault<bool>("decomposed", false))
+    {
+        gatherDecomposedHistory
+        (
+            instance, writerProcs(stateFile), pairIds, shear, rolling, chi,
+            bonds, wallIds, wallShear, wallRolling, wallChi, wallBonds
+        );
+    }
+
     if (skin_ < 0)
     {
         scalar dMin = VGREAT;
@@ -488,6 +502,140 @@ bool Foam::demCloud::readCloud(const word& instance)
         << " contact histories" << endl;
 
     return true;
+}
+
+
+void Foam::demCloud::gatherDecomposedHistory
+(
+    const word& instance,
+    const label nWriters,
+    List<label>& pairIds,
+    List<vector>& shear,
+    List<vector>& rolling,
+    List<scalar>& chi,
+    List<label>& bonds,
+    List<label>& wallIds,
+    List<vector>& wallShear,
+    List<vector>& wallRolling,
+    List<scalar>& wallChi,
+    List<label>& wallBonds
+) const
+{
+    const fileName uniformLocal("uniform"/name_);
+    if (Pstream::parRun())
+    {
+        grainStorage::gatherAll(pairIds);
+        grainStorage::gatherAll(shear);
+        grainStorage::gatherAll(rolling);
+        grainStorage::gatherAll(chi);
+        grainStorage::gatherAll(bonds);
+        grainStorage::gatherAll(wallIds);
+        grainStorage::gatherAll(wallShear);
+        grainStorage::gatherAll(wallRolling);
+        grainStorage::gatherAll(wallChi);
+        grainStorage::gatherAll(wallBonds);
+    }
+    else if (nWriters > 1)
+    {
+        // Serial: the processors' own files if they are there (the case's
+        // uniform/ is a copy of processor0's)
+        bool all = true;
+        for (label k = 0; k < nWriters; ++k)
+        {
+            all = all && isFile
+            (
+                processorDir(time_, k, instance, uniformLocal)/"contactPairs"
+            );
+        }
+        if (!all)
+        {
+            WarningInFunction
+                << "The cloud of " << instance << " was written decomposed on "
+                << nWriters << " processors and not all processor*/"
+                << instance << "/" << uniformLocal << " are there: the"
+                << " contact history of the other processors' grains starts"
+                << " from zero" << endl;
+            return;
+        }
+        auto readAll = [&](const word& name, auto& values)
+        {
+            typedef typename std::decay<decltype(values)>::type listType;
+            listType all;
+            for (label k = 0; k < nWriters; ++k)
+            {
+                listType part;
+                grainStorage::readListFile
+                (
+                    time_,
+                    processorDir(time_, k, instance, uniformLocal)/name,
+                    part
+                );
+                all.append(part);
+            }
+            values.transfer(all);
+        };
+        readAll("contactPairs", pairIds);
+        readAll("contactShear", shear);
+        readAll("contactRolling", rolling);
+        readAll("contactBondChi", chi);
+        readAll("contactBond", bonds);
+        readAll("wallContacts", wallIds);
+        readAll("wallShear", wallShear);
+        readAll("wallRolling", wallRolling);
+        readAll("wallBondChi", wallChi);
+        readAll("wallBond", wallBonds);
+    }
+
+    // Sorted by the key pair, one entry per key (the copies of a pair
+    // across a boundary are equal)
+    auto sortUnique = [](List<label>& ids, auto&... lists)
+    {
+        const label n = ids.size()/2;
+        labelList order(identity(n));
+        std::stable_sort
+        (
+            order.begin(),
+            order.end(),
+            [&](const label a, const label b)
+            {
+                return
+                    ids[2*a] < ids[2*b]
+                 || (ids[2*a] == ids[2*b] && ids[2*a + 1] < ids[2*b + 1]);
+            }
+        );
+        DynamicList<label> keep(n);
+        for (const label k : order)
+        {
+            if
+            (
+                keep.empty()
+             || ids[2*k] != ids[2*keep.last()]
+             || ids[2*k + 1] != ids[2*keep.last() + 1]
+            )
+            {
+                keep.append(k);
+            }
+        }
+        List<label> newIds(2*keep.size());
+        forAll(keep, s)
+        {
+            newIds[2*s] = ids[2*keep[s]];
+            newIds[2*s + 1] = ids[2*keep[s] + 1];
+        }
+        ids.transfer(newIds);
+        auto pick = [&](auto& values)
+        {
+            typename std::decay<decltype(values)>::type picked(keep.size());
+            forAll(keep, s)
+            {
+                picked[s] = values[keep[s]];
+            }
+            values.transfer(picked);
+        };
+        (void)std::initializer_list<int>{(pick(lists), 0)...};
+    };
+    sortUnique(pairIds, shear, rolling, chi, bonds);
+    sortUnique(wallIds, wallShear, wallRolling, wallChi, wallBonds);
 }
 
 
