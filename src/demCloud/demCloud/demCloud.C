@@ -609,7 +609,8 @@ void Foam::demCloud::evolve(const label nSubSteps)
         // First half kick (implicit in the drag) and drift
         verletIntegrator::halfKick
         (
-            *this, dt, fluidVelocity_, K, fluidForce_, fluidImpulse_, true
+            *this, dt, fluidVelocity_, K, fluidForce_, fluidImpulse_, true,
+            nOwned()
         );
         verletIntegrator::drift(*this, dt, moved);
 
@@ -648,7 +649,8 @@ void Foam::demCloud::evolve(const label nSubSteps)
         // Second half kick
         verletIntegrator::halfKick
         (
-            *this, dt, fluidVelocity_, K, fluidForce_, fluidImpulse_, false
+            *this, dt, fluidVelocity_, K, fluidForce_, fluidImpulse_, false,
+            nOwned()
         );
 
         demTime_ += dt;

@@ -23,10 +23,10 @@ void Foam::verletIntegrator::kick
     const UList<vector>& UfList,
     const UList<scalar>& KList,
     const UList<vector>& FfList,
-    UList<vector>& impulseList
+    UList<vector>& impulseList,
+    const label n
 )
 {
-    const label n = g.size();
     const scalar h = 0.5*dt;
     const bool* __restrict__ frozen = g.frozen_.cdata();
     const scalar* __restrict__ invMass = g.invMass_.cdata();
@@ -96,16 +96,18 @@ void Foam::verletIntegrator::halfKick
     const UList<scalar>& K,
     const UList<vector>& Ff,
     UList<vector>& impulse,
-    const bool drift
+    const bool drift,
+    const label nGrains
 )
 {
+    const label n = (nGrains < 0 ? g.size() : nGrains);
     if (drift)
     {
-        kick<true>(g, dt, Uf, K, Ff, impulse);
+        kick<true>(g, dt, Uf, K, Ff, impulse, n);
     }
     else
     {
-        kick<false>(g, dt, Uf, K, Ff, impulse);
+        kick<false>(g, dt, Uf, K, Ff, impulse, n);
     }
 }
 

@@ -63,7 +63,8 @@ class verletIntegrator
             const UList<vector>& Uf,
             const UList<scalar>& K,
             const UList<vector>& Ff,
-            UList<vector>& impulse
+            UList<vector>& impulse,
+            const label n
         );
 
 
@@ -75,7 +76,9 @@ public:
         //  velocity Uf, drag coefficient K [kg/s], fluid force Ff [N];
         //  the fluid's impulse [N s] added to impulse), then, if drift,
         //  the drift x += dt v. K empty: no fluid (K = 0, F_f = 0; Uf,
-        //  Ff and impulse are not read)
+        //  Ff and impulse are not read). nGrains >= 0: the grains
+        //  [0, nGrains) only (a decomposed cloud's owned grains; the
+        //  ghosts are refreshed from their owners), -1: all
         static void halfKick
         (
             demGrains& g,
@@ -84,7 +87,8 @@ public:
             const UList<scalar>& K,
             const UList<vector>& Ff,
             UList<vector>& impulse,
-            const bool drift
+            const bool drift,
+            const label nGrains = -1
         );
 
         //- The drift of the grains moved (prescribed motion)
