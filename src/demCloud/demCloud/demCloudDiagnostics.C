@@ -37,7 +37,9 @@ Foam::label Foam::demCloud::nBonds() const
 
 Foam::scalar Foam::demCloud::coordinationNumber(const bool withWalls) const
 {
-    const label n = size();
+    // This processor's grains (a decomposed cloud: the owned ones, each
+    // contact counted for its owned grains)
+    const label n = nOwned();
     if (n == 0)
     {
         return 0;
@@ -48,7 +50,7 @@ Foam::scalar Foam::demCloud::coordinationNumber(const bool withWalls) const
         const scalar r = mag(x_[p.i] - x_[p.j]);
         if (r < 0.5*(d_[p.i] + d_[p.j]))
         {
-            nc += 2;
+            nc += label(p.i < n) + label(p.j < n);
         }
     }
     if (withWalls)
@@ -76,8 +78,10 @@ Foam::scalar Foam::demCloud::coordinationNumber(const bool withWalls) const
 
 Foam::scalar Foam::demCloud::kineticEnergy() const
 {
+    // This processor's grains (a decomposed cloud: the owned ones)
     scalar E = 0;
-    forAll(x_, i)
+    const label n = nOwned();
+    for (label i = 0; i < n; ++i)
     {
         E += 0.5*mass_[i]*magSqr(v_[i])
            + 0.5/invInertia_[i]*magSqr(omega_[i]);
