@@ -616,13 +616,25 @@ void Foam::demCloud::evolve(const label nSubSteps)
 
         walls_.move(dt);
 
-        if (needRebuild())
+        if (decomp_.valid())
+        {
+            // One exchange with the neighbours: the rebuild flags and the
+            // ghosts
+            if
+            (
+                decomp_->refresh
+                (
+                    nOwned_, x_, v_, omega_,
+                    neighbours_.needRebuild(x_, walls_, skin_)
+                )
+            )
+            {
+                buildLists();
+            }
+        }
+        else if (needRebuild())
         {
             buildLists();
-        }
-        else if (decomp_.valid())
-        {
-            refreshGhosts();
         }
 
         computeForces(dt);

@@ -343,9 +343,6 @@ private:
             //  processor holds every grain and keeps its own)
             void redistribute(const bool initial);
 
-            //- The ghosts' positions and velocities from their owners
-            void refreshGhosts();
-
         // Read and start checks (demCloudIO.C)
 
             //- Set by the coupling: the state is written as that of a

@@ -364,10 +364,4 @@ void Foam::demCloud::redistribute(const bool initial)
 }
 
 
-void Foam::demCloud::refreshGhosts()
-{
-    decomp_->refresh(nOwned_, x_, v_, omega_);
-}
-
-
 // ************************************************************************* //

@@ -34,6 +34,7 @@ Foam::demDecomposition::demDecomposition
     upper_(Pstream::nProcs(), VGREAT),
     haloWidth_(haloWidth),
     neighbours_(),
+    allNeighbours_(true),
     sendIndices_(),
     recvCounts_(),
     sendBuf_(),
@@ -144,10 +145,12 @@ Foam::demDecomposition::demDecomposition
         }
     }
     neighbours_.transfer(nbr);
+    allNeighbours_ = (neighbours_.size() == nProcs - 1);
     sendIndices_.setSize(neighbours_.size());
     recvCounts_.setSize(neighbours_.size(), 0);
     sendBuf_.setSize(neighbours_.size());
     recvBuf_.setSize(neighbours_.size());
+    setHalo(List<labelList>(sendIndices_), labelList(recvCounts_));
 }
 
 
@@ -189,8 +192,9 @@ void Foam::demDecomposition::setHalo
     recvCounts_ = recvCounts;
     forAll(neighbours_, k)
     {
-        sendBuf_[k].setSize(9*sendIndices_[k].size());
-        recvBuf_[k].setSize(9*recvCounts_[k]);
+        // 9 scalars per grain, then the sender's rebuild flag
+        sendBuf_[k].setSize(9*sendIndices_[k].size() + 1);
+        recvBuf_[k].setSize(9*recvCounts_[k] + 1);
     }
 }
 
@@ -243,42 +247,36 @@ void Foam::demDecomposition::compact
 }
 
 
-void Foam::demDecomposition::refresh
+bool Foam::demDecomposition::refresh
 (
     const label nOwned,
     UList<vector>& x,
     UList<vector>& v,
-    UList<vector>& omega
+    UList<vector>& omega,
+    const bool rebuild
 )
 {
-    if (neighbours_.empty())
+    if (!Pstream::parRun())
     {
-        return;
+        return rebuild;
     }
     const label startRequest = UPstream::nRequests();
     const int tag = UPstream::msgType() + 17;
 
     forAll(neighbours_, k)
     {
-        if (recvCounts_[k])
-        {
-            UIPstream::read
-            (
-                UPstream::commsTypes::nonBlocking,
-                neighbours_[k],
-                reinterpret_cast<char*>(recvBuf_[k].data()),
-                std::streamsize(recvBuf_[k].size()*sizeof(scalar)),
-                tag
-            );
-        }
+        UIPstream::read
+        (
+            UPstream::commsTypes::nonBlocking,
+            neighbours_[k],
+            reinterpret_cast<char*>(recvBuf_[k].data()),
+            std::streamsize(recvBuf_[k].size()*sizeof(scalar)),
+            tag
+        );
     }
     forAll(neighbours_, k)
     {
         const labelList& s = sendIndices_[k];
-        if (s.empty())
-        {
-            continue;
-        }
         scalar* b = sendBuf_[k].data();
         for (const label i : s)
         {
@@ -290,6 +288,7 @@ void Foam::demDecomposition::refresh
             }
             b += 9;
         }
+        *b = rebuild ? 1 : 0;
         UOPstream::write
         (
             UPstream::commsTypes::nonBlocking,
@@ -300,6 +299,22 @@ void Foam::demDecomposition::refresh
         );
     }
     UPstream::waitRequests(startRequest);
+
+    bool any = rebuild;
+    forAll(neighbours_, k)
+    {
+        any = any || (recvBuf_[k].last() != 0);
+    }
+    if (!allNeighbours_)
+    {
+        // Some processors are not neighbours: one reduce
+        reduce(any, orOp<bool>());
+    }
+    if (any)
+    {
+        // The lists are built again (with the halo): the ghosts come then
+        return true;
+    }
 
     label g = nOwned;
     forAll(neighbours_, k)
@@ -315,6 +330,7 @@ void Foam::demDecomposition::refresh
             }
         }
     }
+    return false;
 }
 
 

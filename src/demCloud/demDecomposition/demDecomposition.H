@@ -21,8 +21,9 @@ Description
     processor k owning the grains whose centre lies in its slab, the ghost
     grains (halo) each processor receives from its neighbours, and the
     exchange of the ghosts' positions, velocities and angular velocities
-    at every DEM step (raw non-blocking messages between neighbours only:
-    no global communication per step).
+    at every DEM step, with each processor's list-rebuild flag (raw
+    non-blocking messages between neighbours only; a bool reduce as well
+    if some processors are not neighbours).
 
     The slabs follow the mesh decomposition: with a mesh, processor k's
     slab is the range of its local mesh points along the axis, the plane
@@ -95,6 +96,9 @@ class demDecomposition
         //  ascending
         labelList neighbours_;
 
+        //- Is every other processor a neighbour?
+        bool allNeighbours_;
+
         //- Per neighbour: the owned grains sent as its ghosts (storage
         //  indices, ascending) and the number of its grains that are
         //  ghosts here (stored in neighbour order after the owned grains)
@@ -151,14 +155,20 @@ public:
         //  criterion): renumber the send lists, count the ghosts left
         void compact(const labelUList& oldToNew, const label nOwnedOld);
 
-        //- Exchange with the neighbours: the ghosts' positions, velocities
-        //  and angular velocities (ghosts from index nOwned on)
-        void refresh
+        //- The step's exchange with the neighbours: this processor's
+        //  rebuild flag and the ghosts' positions, velocities and angular
+        //  velocities (ghosts from index nOwned on). Returns whether any
+        //  processor needs a list build (the flags of the neighbours: all
+        //  processors if every one is a neighbour, as with 2; else one
+        //  bool reduce more); then the ghosts are not updated (the build
+        //  sends them)
+        bool refresh
         (
             const label nOwned,
             UList<vector>& x,
             UList<vector>& v,
-            UList<vector>& omega
+            UList<vector>& omega,
+            const bool rebuild
         );
 
         //- Describe the slabs (log)
