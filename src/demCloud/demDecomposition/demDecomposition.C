@@ -145,7 +145,9 @@ Foam::demDecomposition::demDecomposition
         }
     }
     neighbours_.transfer(nbr);
-    allNeighbours_ = (neighbours_.size() == nProcs - 1);
+    // (every processor must take the same path in refresh)
+    allNeighbours_ =
+        returnReduce(neighbours_.size() == nProcs - 1, andOp<bool>());
     sendIndices_.setSize(neighbours_.size());
     recvCounts_.setSize(neighbours_.size(), 0);
     sendBuf_.setSize(neighbours_.size());
