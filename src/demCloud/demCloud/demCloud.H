@@ -99,7 +99,16 @@ Usage
         initialParticles | x y z d [rho] table                  | no  |
         density          | grain density if not in the table, > 0 | no  | 2650
         prescribedMotion | grains moved, not integrated (see prescribedMotion) | no |
+        decomposition    | replicated (every processor every grain) or decomposed (demDecomposition: DEM only) | no | replicated
+        decompositionDirection | axis of the slabs of a decomposed cloud | no | x
+        haloWidth        | halo of a decomposed cloud [m]       | no | d_max + skin
     \endtable
+
+    Decomposed (demCloudDecomposed.C, demDecomposition): each processor
+    integrates the grains of its slab, with ghosts of its neighbours'
+    grains within the halo; bit for bit the serial run
+    (tests/cases/decomposedDem). Not yet with the fluid coupling,
+    prescribedMotion, addParticle or removeFlagged (FatalError).
 
     Bonds (cementedBond, parallelBond): cement() bonds the touching pairs
     once; an intact bonded pair stays in the neighbour list whatever its
@@ -127,6 +136,7 @@ SourceFiles
     demCloudDiagnostics.C
     demCloudStartChecks.C
     demCloudBonds.C
+    demCloudDecomposed.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -145,6 +155,7 @@ SourceFiles
 #include "neighbourList.H"
 #include "grainRemoval.H"
 #include "timeStepCheck.H"
+#include "demDecomposition.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -306,6 +317,32 @@ private:
             void writeBondState(const word& instance) const;
             void readBondState(const word& instance);
 
+        // The decomposed cloud (demCloudDecomposed.C)
+
+            //- decomposition decomposed (else replicated)
+            bool decomposedMode_ = false;
+
+            //- The slabs, the halo and its exchange (decomposed only)
+            autoPtr<demDecomposition> decomp_;
+
+            //- Grains owned here: [0, nOwned_), the ghosts after them
+            label nOwned_ = 0;
+
+            //- Global counters of the last evolve (decomposed)
+            label nContactsGlobal_ = 0;
+            label nWallContactsGlobal_ = 0;
+            label nBrokenBondsGlobal_ = 0;
+
+            //- Read the 'decomposition' switch (FatalIOError on a bad word)
+            void readDecompositionSwitch();
+
+            //- Make the decomposition (every processor holds every grain)
+            void setupDecomposition();
+
+            //- Migrate, send the halo and build the lists (initial: every
+            //  processor holds every grain and keeps its own)
+            void redistribute(const bool initial);
+
         // Read and start checks (demCloudIO.C)
 
             //- Set by the coupling: the state is written as that of a
@@ -372,7 +409,8 @@ private:
         //- Remove grains by the removal criteria; log
         void removeParticles();
 
-        //- Compact the storage keeping the particles flagged true
+        //- Compact the storage keeping the particles flagged true (and
+        //  the halo lists of a decomposed cloud)
         void compact(const UList<bool>& keep);
 
         //- Read the cloud from the time folder; false if absent
@@ -404,6 +442,26 @@ private:
             const word& instance,
             const labelUList& sel,
             const labelUList& cellOf
+        ) const;
+
+        //- The contact history of a cloud written decomposed: every
+        //  processor's files (parallel: gathered; serial: processor0 ..
+        //  nWriters-1's files), sorted by the pair ids, one entry per pair
+        //  (demCloudRead.C)
+        void gatherDecomposedHistory
+        (
+            const word& instance,
+            const label nWriters,
+            List<label>& pairIds,
+            List<vector>& shear,
+            List<vector>& rolling,
+            List<scalar>& chi,
+            List<label>& bonds,
+            List<label>& wallIds,
+            List<vector>& wallShear,
+            List<vector>& wallRolling,
+            List<scalar>& wallChi,
+            List<label>& wallBonds
         ) const;
 
         //- Read particles from the initialParticles table
@@ -456,6 +514,16 @@ public:
             {
                 return x_.size();
             }
+
+            //- Number of grains owned here (size() less the ghosts of a
+            //  decomposed cloud; the storage indices [0, nOwned()))
+            label nOwned() const
+            {
+                return decomp_.valid() ? nOwned_ : x_.size();
+            }
+
+            //- Is the cloud decomposed (decomposition decomposed)?
+            bool decomposed() const { return decomp_.valid(); }
 
             const UList<vector>& position() const { return x_; }
             const UList<vector>& velocity() const { return v_; }
@@ -525,10 +593,17 @@ public:
             void evolve(const label nSubSteps);
 
             //- Number of particle-particle contacts (last step)
-            label nContacts() const { return nContacts_; }
+            label nContacts() const
+            {
+                return decomp_.valid() ? nContactsGlobal_ : nContacts_;
+            }
 
             //- Number of particle-wall contacts (last step)
-            label nWallContacts() const { return nWallContacts_; }
+            label nWallContacts() const
+            {
+                return
+                    decomp_.valid() ? nWallContactsGlobal_ : nWallContacts_;
+            }
 
             //- Grains removed since the start (of this run or restart)
             label nRemoved() const { return removal_.nRemoved(); }
@@ -546,7 +621,10 @@ public:
             label nBonds() const;
 
             //- Bonds broken since the start (of this run or restart)
-            label nBrokenBonds() const { return nBrokenBonds_; }
+            label nBrokenBonds() const
+            {
+                return decomp_.valid() ? nBrokenBondsGlobal_ : nBrokenBonds_;
+            }
 
             //- The prescribed motion (null if none)
             const prescribedMotion* motion() const { return motion_.get(); }

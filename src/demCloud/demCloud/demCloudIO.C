@@ -233,13 +233,19 @@ void Foam::demCloud::write(const word& inst) const
         state.add("removedMass", removal_.removedMass());
         state.add("initialCount", initialCount_);
         state.add("frozenAll", frozenAll_);
-        state.add("size", n);
+        state.add("size", decomp_.valid() ? nOwned_ : n);
         // the number of processors that share the grains of
         // lagrangian/<name> (readCloud: who wrote the files) and whether a
         // coupled run wrote them (its start checks are not repeated at
         // a restart)
         state.add("nProcs", Pstream::nProcs());
         state.add("coupled", coupled_);
+        // a decomposed cloud: each processor wrote the history of its own
+        // grains' pairs (readCloud gathers them); absent: replicated
+        if (decomp_.valid())
+        {
+            state.add("decomposed", true);
+        }
         dictionary wd;
         forAll(walls_.names(), walli)
         {
