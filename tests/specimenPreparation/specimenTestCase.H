@@ -13,7 +13,8 @@ Description
     Helpers of the specimenPreparation unit tests: a Time in a clean
     scratch case <cwd>/specimenPreparationUnit/<caseName>, and the cloud
     settings of a small tube (radius 3 mm, cavity 2 mm, piston normal +z,
-    tube top at the origin) with a 'preparation' dictionary.
+    tube top at the origin) with a 'preparation' dictionary; the mean grain
+    volume of a sieve table in closed form.
 
 \*---------------------------------------------------------------------------*/
 
@@ -24,6 +25,8 @@ Description
 #include "OSspecific.H"
 #include "HashPtrTable.H"
 #include "IStringStream.H"
+#include "Tuple2.H"
+#include "mathematicalConstants.H"
 #include <string>
 
 namespace Foam
@@ -84,6 +87,23 @@ inline dictionary specimenDict
         + extra;
     IStringStream is(text);
     return dictionary(is);
+}
+
+//- The mean grain volume [m^3] of a mass-passing table (d [m], P) linear
+//  in P between its rows, in closed form: on a segment [a, b] of mass
+//  fraction dP the number density is ~ dP/((b - a) d^3), so
+//  <V> = (pi/6) sum dP / sum dP (a^-2 - b^-2)/(2 (b - a))
+inline scalar closedFormMeanVolume(const List<Tuple2<scalar, scalar>>& t)
+{
+    scalar num = 0, den = 0;
+    for (label k = 1; k < t.size(); ++k)
+    {
+        const scalar a = t[k-1].first(), b = t[k].first();
+        const scalar dP = t[k].second() - t[k-1].second();
+        num += constant::mathematical::pi/6*dP;
+        den += dP*(1/sqr(a) - 1/sqr(b))/(2*(b - a));
+    }
+    return num/den;
 }
 
 } // End namespace specimenTest

@@ -19,10 +19,11 @@ Description
     radii, R*, m*, the material pair's coefficients: pairConst_, made once
     per list build by makePairConstants, aligned with the pair list like
     the contact history) and the grains' positions and velocities; every
-    kernel call is inlined (flatten). The same arithmetic, in the same
-    order, as contactGeometry::particleParticle and particleWall: the
-    results are bit for bit those of the per-contact construction (issue
-    17; bench/demCloud/README).
+    kernel call is inlined (flatten). The geometry of a contact is
+    contactGeometry::particleParticle from the pair's constants (the
+    factory the per-contact construction also goes through) and
+    particleWall: the results are bit for bit those of the per-contact
+    construction (issue 17; bench/demCloud/README).
 
 \*---------------------------------------------------------------------------*/
 
@@ -122,19 +123,14 @@ void Foam::demCloud::pairLoop
             continue;
         }
 
-        // contactGeometry::particleParticle with the pair's constants
-        contactGeometry g;
-        g.distance = ::sqrt(r2);
-        g.overlap = q.RSum - g.distance;
-        g.normal = dx/(g.distance + VSMALL);
-        g.relativeVelocity = v[i] - v[j];
-        g.omegaI = w[i];
-        g.omegaJ = w[j];
-        g.radiusI = q.RI;
-        g.radiusJ = q.RJ;
-        g.effectiveRadius = q.Rstar;
-        g.effectiveMass = q.mstar;
-        g.wall = false;
+        const contactGeometry g
+        (
+            contactGeometry::particleParticle
+            (
+                dx, ::sqrt(r2), q.RI, q.RJ, q.RSum, q.Rstar, q.mstar,
+                v[i], v[j], w[i], w[j]
+            )
+        );
 
         contactForce cf;
         kernel.evaluate(*q.coeffs, g, historyDeltaT, h, cf);

@@ -68,6 +68,18 @@ struct contactForce
 
         //- Did the tangential spring slide (Coulomb limit reached)?
         bool sliding{false};
+
+
+    // Member Functions
+
+        //- Set the rolling resistance torque Tr on i, and add it to the
+        //  torque on i and its reaction to the torque on j
+        inline void addRollingTorque(const vector& Tr)
+        {
+            rollingTorque = Tr;
+            torqueI += Tr;
+            torqueJ -= Tr;
+        }
 };
 
 

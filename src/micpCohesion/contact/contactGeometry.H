@@ -100,6 +100,40 @@ struct contactGeometry
 
     // Static Member Functions
 
+        //- The contact of two spheres i and j from the pair's constants:
+        //  separation dx = x_i - x_j and its length r, the radii, their
+        //  sum RSum = R_i + R_j, R* and m* (made once per pair list by the
+        //  DEM cloud, or by particleParticle below)
+        inline static contactGeometry particleParticle
+        (
+            const vector& dx,
+            const scalar r,
+            const scalar RI,
+            const scalar RJ,
+            const scalar RSum,
+            const scalar Rstar,
+            const scalar mstar,
+            const vector& vI,
+            const vector& vJ,
+            const vector& wI,
+            const vector& wJ
+        )
+        {
+            contactGeometry g;
+            g.distance = r;
+            g.overlap = RSum - r;
+            g.normal = dx/(r + VSMALL);
+            g.relativeVelocity = vI - vJ;
+            g.omegaI = wI;
+            g.omegaJ = wJ;
+            g.radiusI = RI;
+            g.radiusJ = RJ;
+            g.effectiveRadius = Rstar;
+            g.effectiveMass = mstar;
+            g.wall = false;
+            return g;
+        }
+
         //- The contact of two spheres i and j
         inline static contactGeometry particleParticle
         (
@@ -115,20 +149,12 @@ struct contactGeometry
             const scalar mJ
         )
         {
-            contactGeometry g;
-            const vector d(xI - xJ);
-            g.distance = mag(d);
-            g.overlap = RI + RJ - g.distance;
-            g.normal = d/(g.distance + VSMALL);
-            g.relativeVelocity = vI - vJ;
-            g.omegaI = wI;
-            g.omegaJ = wJ;
-            g.radiusI = RI;
-            g.radiusJ = RJ;
-            g.effectiveRadius = RI*RJ/(RI + RJ);
-            g.effectiveMass = mI*mJ/(mI + mJ);
-            g.wall = false;
-            return g;
+            const vector dx(xI - xJ);
+            return particleParticle
+            (
+                dx, mag(dx), RI, RJ, RI + RJ, RI*RJ/(RI + RJ),
+                mI*mJ/(mI + mJ), vI, vJ, wI, wJ
+            );
         }
 
         //- The contact of sphere i with a plane wall through wallPoint

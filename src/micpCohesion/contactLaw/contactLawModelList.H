@@ -112,6 +112,22 @@ inline label modelIndex
 }
 
 
+//- The inline kernel of model m: m.makeKernel() if the model has one (a
+//  model with coefficients), else its kernel default-constructed (a model
+//  with none need not write makeKernel)
+template<class Model>
+inline auto kernelOf(const Model& m, int = 0) -> decltype(m.makeKernel())
+{
+    return m.makeKernel();
+}
+
+template<class Model>
+inline typename Model::kernel kernelOf(const Model&, long = 0)
+{
+    return typename Model::kernel();
+}
+
+
 //- Call f(kernel) with the inline kernel of model m, the index-th model of
 //  the list (index from modelIndex)
 template<class Base, class F>
@@ -132,7 +148,7 @@ inline void visitModel
 {
     if (index == 0)
     {
-        f(static_cast<const Head&>(m).makeKernel());
+        f(kernelOf(static_cast<const Head&>(m), 0));
     }
     else
     {
@@ -177,7 +193,7 @@ public:
 
             return std::make_shared<const implType>
             (
-                static_cast<const Type&>(m).makeKernel()
+                kernelOf(static_cast<const Type&>(m), 0)
             );
         }
 

@@ -23,7 +23,7 @@ Description
     Methods(method) calls method(Return, Name, (arguments), (parameters))
     for each method of the kernel, e.g. applyKernelMethods: the one method
     apply(c, g, k, Fn, dt, h, f) of the tangential and the rolling
-    resistance kernels. genericKernelTable (contactLawModelList.H) makes the
+    resistance kernels, whose parameters are applyKernelParameters. genericKernelTable (contactLawModelList.H) makes the
     generic kernel of a model.
 
 SourceFiles
@@ -105,22 +105,30 @@ SourceFiles
     }
 
 
-//- The method of the tangential and the rolling resistance kernels: add
-//  the force and torques of the model for one contact to f, Fn being the
-//  signed normal force of the Coulomb limit (see contactKernel)
+//- The parameters of the method apply of the tangential and the rolling
+//  resistance kernels, the one statement of its signature:
+//  \verbatim
+//  inline void apply(applyKernelParameters) const
+//  \endverbatim
+//  adds the force and torques of the model for one contact (pair
+//  coefficients c, geometry g, stiffness k) to f and updates its history
+//  h, normalForce being the signed normal force of the Coulomb limit (see
+//  contactKernel) and deltaT the time step
+#define applyKernelParameters                                                 \
+    const contactPairCoefficients& c,                                         \
+    const contactGeometry& g,                                                 \
+    const contactStiffness& k,                                                \
+    const scalar normalForce,                                                 \
+    const scalar deltaT,                                                      \
+    contactHistory& h,                                                        \
+    contactForce& f
+
+//- The method of the tangential and the rolling resistance kernels
 #define applyKernelMethods(method)                                            \
     method                                                                    \
     (                                                                         \
         void, apply,                                                          \
-        (                                                                     \
-            const contactPairCoefficients& c,                                 \
-            const contactGeometry& g,                                         \
-            const contactStiffness& k,                                        \
-            const scalar normalForce,                                         \
-            const scalar deltaT,                                              \
-            contactHistory& h,                                                \
-            contactForce& f                                                   \
-        ),                                                                    \
+        (applyKernelParameters),                                              \
         (c, g, k, normalForce, deltaT, h, f)                                  \
     )
 

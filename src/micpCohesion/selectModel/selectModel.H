@@ -37,17 +37,16 @@ Description
     A model of a library loaded with 'libs' is in the table like the
     project's own.
 
+    selectNamedModel reads the name from the entry first (with a default
+    or required).
+
 Usage
     In a New selector:
     \verbatim
     Foam::autoPtr<Foam::cohesionModel>
     Foam::cohesionModel::New(const dictionary& dict)
     {
-        const word modelType(dict.get<word>("cohesionModel"));
-        return selectModel<cohesionModel>(dict, "cohesionModel", modelType)
-        (
-            dict
-        );
+        return selectNamedModel<cohesionModel>(dict, "cohesionModel")(dict);
     }
     \endverbatim
 
@@ -109,6 +108,28 @@ typename Base::dictionaryConstructorPtr selectModel
         << exit(FatalIOError);
 
     return nullptr;
+}
+
+
+//- The constructor of the model of Base that the entry entryName of dict
+//  names (defaultName if dict has no such entry; the entry is required if
+//  defaultName is empty): selectModel of that name
+template<class Base>
+typename Base::dictionaryConstructorPtr selectNamedModel
+(
+    const dictionary& dict,
+    const word& entryName,
+    const word& defaultName = word::null
+)
+{
+    return selectModel<Base>
+    (
+        dict,
+        entryName,
+        defaultName.empty()
+      ? dict.get<word>(entryName)
+      : dict.getOrDefault<word>(entryName, defaultName)
+    );
 }
 
 

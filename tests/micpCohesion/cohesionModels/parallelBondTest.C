@@ -121,6 +121,40 @@ label drive
     return -1;
 }
 
+//- The law of the test bond and a pair cemented at its initial (touching)
+//  state, driven through the law's inline kernel
+struct bondedPair
+{
+    const contactLaw law{makeDict(bondLaw())};
+    pairState s;
+    contactHistory h;
+
+    bondedPair()
+    {
+        cementPair(law, s, h);
+    }
+
+    //- drive (above) with the kernel of the law
+    label drive
+    (
+        const scalar dt,
+        const label nSteps,
+        const std::function<void(label, const contactForce&)>& onStep =
+            [](label, const contactForce&){}
+    )
+    {
+        label broke = -1;
+        law.visit
+        (
+            [&](const auto& kernel)
+            {
+                broke = ::drive(kernel, law, s, h, dt, nSteps, onStep);
+            }
+        );
+        return broke;
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -132,40 +166,30 @@ label drive
 // round-off and the one-step quantisation.
 TEST(parallelBond, pullStiffnessAndTensileFailure)
 {
-    const contactLaw law(makeDict(bondLaw()));
-    pairState s;
-    contactHistory h;
-    cementPair(law, s, h);
+    bondedPair b;
     const scalar v = 1e-3, dt = 1e-8;
-    s.vI = vector(v, 0, 0);
+    b.s.vI = vector(v, 0, 0);
 
-    const vector x0(s.xI);
+    const vector x0(b.s.xI);
     scalar Fmax = 0;
-    label broke = -1;
-    law.visit
+    const label broke = b.drive
     (
-        [&](const auto& kernel)
+        dt, 200000,
+        [&](label step, const contactForce& f)
         {
-            broke = drive
-            (
-                kernel, law, s, h, dt, 200000,
-                [&](label step, const contactForce& f)
-                {
-                    const scalar delta = s.xI.x() - x0.x();
-                    Fmax = max(Fmax, -f.force.x());
-                    if (step == 50000)
-                    {
-                        // Half way to failure, the gap open: bond only
-                        EXPECT_LT(s.geometry().overlap, 0);
-                        EXPECT_NEAR(-f.force.x()/(kn*A*delta), 1, 1e-6);
-                    }
-                }
-            );
+            const scalar delta = b.s.xI.x() - x0.x();
+            Fmax = max(Fmax, -f.force.x());
+            if (step == 50000)
+            {
+                // Half way to failure, the gap open: bond only
+                EXPECT_LT(b.s.geometry().overlap, 0);
+                EXPECT_NEAR(-f.force.x()/(kn*A*delta), 1, 1e-6);
+            }
         }
     );
     ASSERT_GT(broke, 0) << "the bond never broke";
     EXPECT_NEAR(Fmax/(sigmaC*A), 1, 1e-4);
-    EXPECT_TRUE(h.bond == contactHistory::bondState::broken);
+    EXPECT_TRUE(b.h.bond == contactHistory::bondState::broken);
 }
 
 
@@ -177,32 +201,22 @@ TEST(parallelBond, pullStiffnessAndTensileFailure)
 // Tolerances 1e-3.
 TEST(parallelBond, shearStiffnessAndShearFailure)
 {
-    const contactLaw law(makeDict(bondLaw()));
-    pairState s;
-    contactHistory h;
-    cementPair(law, s, h);
+    bondedPair b;
     const scalar v = 1e-3, dt = 1e-8;
-    s.vI = vector(0, v, 0);
+    b.s.vI = vector(0, v, 0);
 
     scalar Fmax = 0;
-    label broke = -1;
-    law.visit
+    const label broke = b.drive
     (
-        [&](const auto& kernel)
+        dt, 1000000,
+        [&](label step, const contactForce& f)
         {
-            broke = drive
-            (
-                kernel, law, s, h, dt, 1000000,
-                [&](label step, const contactForce& f)
-                {
-                    const scalar delta = s.xI.y();
-                    Fmax = max(Fmax, mag(h.bondShearForce));
-                    if (step == 250000)
-                    {
-                        EXPECT_NEAR(-f.bondForce.y()/(ks*A*delta), 1, 1e-3);
-                    }
-                }
-            );
+            const scalar delta = b.s.xI.y();
+            Fmax = max(Fmax, mag(b.h.bondShearForce));
+            if (step == 250000)
+            {
+                EXPECT_NEAR(-f.bondForce.y()/(ks*A*delta), 1, 1e-3);
+            }
         }
     );
     ASSERT_GT(broke, 0) << "the bond never broke";
@@ -222,42 +236,32 @@ TEST(parallelBond, bendingAndTwistingStiffnessAndFailure)
     const scalar w = 10, dt = 1e-8;
     for (const bool bending : {true, false})
     {
-        const contactLaw law(makeDict(bondLaw()));
-        pairState s;
-        contactHistory h;
-        cementPair(law, s, h);
+        bondedPair b;
         const vector axis(bending ? vector(0, 0, 1) : vector(1, 0, 0));
-        s.wI = w*axis;
-        s.wJ = -w*axis;
+        b.s.wI = w*axis;
+        b.s.wJ = -w*axis;
         const scalar k = bending ? kn*I : ks*J;
         const scalar Mf = bending ? sigmaC*I/Rb : tauC*J/Rb;
 
         scalar Mmax = 0;
-        label broke = -1;
-        law.visit
+        const label broke = b.drive
         (
-            [&](const auto& kernel)
+            dt, 10000000,
+            [&](label step, const contactForce& f)
             {
-                broke = drive
-                (
-                    kernel, law, s, h, dt, 10000000,
-                    [&](label step, const contactForce& f)
-                    {
-                        const scalar theta = 2*w*step*dt;
-                        const scalar M = -(f.torqueI & axis);
-                        Mmax = max(Mmax, M);
-                        if (step == 10000)
-                        {
-                            EXPECT_NEAR(M/(k*theta), 1, 1e-6)
-                                << (bending ? "bending" : "twisting");
-                            // Torque on j opposite
-                            EXPECT_NEAR((f.torqueJ & axis)/M, 1, 1e-9);
-                            // No net force: only the Hertz force of the
-                            // 1e-12 m cementation overlap (5e-13 N)
-                            EXPECT_LT(mag(f.force), 1e-9*k*theta/R);
-                        }
-                    }
-                );
+                const scalar theta = 2*w*step*dt;
+                const scalar M = -(f.torqueI & axis);
+                Mmax = max(Mmax, M);
+                if (step == 10000)
+                {
+                    EXPECT_NEAR(M/(k*theta), 1, 1e-6)
+                        << (bending ? "bending" : "twisting");
+                    // Torque on j opposite
+                    EXPECT_NEAR((f.torqueJ & axis)/M, 1, 1e-9);
+                    // No net force: only the Hertz force of the
+                    // 1e-12 m cementation overlap (5e-13 N)
+                    EXPECT_LT(mag(f.force), 1e-9*k*theta/R);
+                }
             }
         );
         ASSERT_GT(broke, 0) << (bending ? "bending" : "twisting");
@@ -272,34 +276,24 @@ TEST(parallelBond, bendingAndTwistingStiffnessAndFailure)
 // moment. Tolerance 1e-3 (steps as above).
 TEST(parallelBond, combinedTensionAndBendingFailure)
 {
-    const contactLaw law(makeDict(bondLaw()));
-    pairState s;
-    contactHistory h;
-    cementPair(law, s, h);
+    bondedPair b;
     const scalar dt = 1e-8;
     const scalar deltaHalf = 0.5*sigmaC/kn;
     const label nPull = 5000;
-    s.vI = vector(deltaHalf/(nPull*dt), 0, 0);
+    b.s.vI = vector(deltaHalf/(nPull*dt), 0, 0);
 
+    b.drive(dt, nPull);
+    EXPECT_NEAR(-b.h.bondNormalForce/(0.5*sigmaC*A), 1, 1e-6);
+    b.s.vI = Zero;
+    b.s.wI = vector(0, 0, 10);
+    b.s.wJ = vector(0, 0, -10);
     scalar Mmax = 0;
-    label broke = -1;
-    law.visit
+    const label broke = b.drive
     (
-        [&](const auto& kernel)
+        dt, 10000000,
+        [&](label, const contactForce&)
         {
-            drive(kernel, law, s, h, dt, nPull, [](label, const contactForce&){});
-            EXPECT_NEAR(-h.bondNormalForce/(0.5*sigmaC*A), 1, 1e-6);
-            s.vI = Zero;
-            s.wI = vector(0, 0, 10);
-            s.wJ = vector(0, 0, -10);
-            broke = drive
-            (
-                kernel, law, s, h, dt, 10000000,
-                [&](label, const contactForce&)
-                {
-                    Mmax = max(Mmax, mag(h.bondBendingMoment));
-                }
-            );
+            Mmax = max(Mmax, mag(b.h.bondBendingMoment));
         }
     );
     ASSERT_GT(broke, 0);

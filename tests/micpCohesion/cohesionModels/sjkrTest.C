@@ -62,6 +62,18 @@ scalar cohesionForce(const std::string& model, const contactGeometry& g)
     return Fcoh;
 }
 
+//- Expect the cohesion force of model on the contact g to be F [N], within
+//  1e-6 relative (the hand values are given to 7 digits)
+void expectCohesionForce
+(
+    const std::string& model,
+    const contactGeometry& g,
+    const scalar F
+)
+{
+    EXPECT_NEAR(cohesionForce(model, g), F, 1e-6*mag(F)) << model;
+}
+
 } // End anonymous namespace
 
 
@@ -73,11 +85,9 @@ TEST(sjkr, unequalSpheres)
     // A = (pi/4) 1e-5 * 9.9e-4 * 5.9e-4 * 1.59e-3 / 0.79e-3^2
     //   = (pi/4) 9.28719e-15/6.241e-7 = (pi/4) 1.488093e-8
     //   = 1.168746e-8 m^2;  F = -chi A = -1.168746e-4 N
-    // (7 digits given: 1e-6 relative)
-    EXPECT_NEAR
+    expectCohesionForce
     (
-        cohesionForce("sjkr", restingPair(0.5e-3, 0.3e-3, 10e-6)),
-        -1.168746e-4, 1e-6*1.168746e-4
+        "sjkr", restingPair(0.5e-3, 0.3e-3, 10e-6), -1.168746e-4
     );
 }
 
@@ -86,11 +96,7 @@ TEST(sjkr, wall)
 {
     // R = 0.5 mm, d_n = 10 um, r = 0.49 mm:
     // A = pi (0.25e-6 - 0.2401e-6) = pi 9.9e-9 = 3.110177e-8 m^2
-    EXPECT_NEAR
-    (
-        cohesionForce("sjkr", restingOnWall(0.5e-3, 10e-6)),
-        -3.110177e-4, 1e-6*3.110177e-4
-    );
+    expectCohesionForce("sjkr", restingOnWall(0.5e-3, 10e-6), -3.110177e-4);
 }
 
 
@@ -98,10 +104,9 @@ TEST(sjkr2, unequalSpheres)
 {
     // R* = 0.1875 mm: A = 2 pi (2 R*) d_n = 2 pi 3.75e-4 1e-5
     //   = 2.356194e-8 m^2
-    EXPECT_NEAR
+    expectCohesionForce
     (
-        cohesionForce("sjkr2", restingPair(0.5e-3, 0.3e-3, 10e-6)),
-        -2.356194e-4, 1e-6*2.356194e-4
+        "sjkr2", restingPair(0.5e-3, 0.3e-3, 10e-6), -2.356194e-4
     );
 }
 
@@ -109,11 +114,7 @@ TEST(sjkr2, unequalSpheres)
 TEST(sjkr2, wall)
 {
     // A = 2 pi R_i (R_i - r) = 2 pi 0.5e-3 1e-5 = 3.141593e-8 m^2
-    EXPECT_NEAR
-    (
-        cohesionForce("sjkr2", restingOnWall(0.5e-3, 10e-6)),
-        -3.141593e-4, 1e-6*3.141593e-4
-    );
+    expectCohesionForce("sjkr2", restingOnWall(0.5e-3, 10e-6), -3.141593e-4);
 }
 
 

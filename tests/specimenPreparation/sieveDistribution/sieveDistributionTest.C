@@ -21,6 +21,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sieveDistribution.H"
+#include "specimenTestCase.H"
 #include "mathematicalConstants.H"
 
 #undef Log
@@ -30,8 +31,6 @@ using namespace Foam;
 
 namespace
 {
-
-const scalar pi = constant::mathematical::pi;
 
 List<Tuple2<scalar, scalar>> table(std::initializer_list<scalar> v)
 {
@@ -46,18 +45,8 @@ List<Tuple2<scalar, scalar>> table(std::initializer_list<scalar> v)
 }
 
 //- Closed-form mean volume of a piecewise-linear mass-passing table
-scalar meanVolume(const List<Tuple2<scalar, scalar>>& t)
-{
-    scalar num = 0, den = 0;
-    for (label k = 1; k < t.size(); ++k)
-    {
-        const scalar a = t[k-1].first(), b = t[k].first();
-        const scalar dP = t[k].second() - t[k-1].second();
-        num += pi/6*dP;
-        den += dP*(1/sqr(a) - 1/sqr(b))/(2*(b - a));
-    }
-    return num/den;
-}
+//  (specimenTestCase.H)
+using specimenTest::closedFormMeanVolume;
 
 } // End anonymous namespace
 
@@ -92,12 +81,12 @@ TEST(sieveDistribution, meanVolumeAndMassMedian)
     const scalar a = 0.6e-3, b = 0.85e-3;
     const List<Tuple2<scalar, scalar>> one(table({a, 0, b, 1}));
     const sieveDistribution s1(one, dictionary::null);
-    EXPECT_NEAR(s1.meanVolume()/meanVolume(one), 1, 1e-5);
+    EXPECT_NEAR(s1.meanVolume()/closedFormMeanVolume(one), 1, 1e-5);
     EXPECT_NEAR(s1.d50(), 0.5*(a + b), (b - a)/400);
 
     const sieveDistribution s2(dictionary::null);   // default table
     const List<Tuple2<scalar, scalar>> ottawa(sieveDistribution::ottawa2030());
-    EXPECT_NEAR(s2.meanVolume()/meanVolume(ottawa), 1, 1e-5);
+    EXPECT_NEAR(s2.meanVolume()/closedFormMeanVolume(ottawa), 1, 1e-5);
     EXPECT_NEAR(s2.d50(), 0.77e-3, (b - a)/400);   // P(0.77 mm) = 0.5
     EXPECT_EQ(s2.dMin(), 0.60e-3);
     EXPECT_EQ(s2.dMax(), 0.85e-3);

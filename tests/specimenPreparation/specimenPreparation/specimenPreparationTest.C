@@ -122,16 +122,9 @@ TEST(specimenPreparation, generation)
     const label n = prep.generate(cloud);
 
     // Ottawa 20/30 mean volume in closed form
-    const List<Tuple2<scalar, scalar>> t(sieveDistribution::ottawa2030());
-    scalar num = 0, den = 0;
-    for (label k = 1; k < t.size(); ++k)
-    {
-        const scalar a = t[k-1].first(), b = t[k].first();
-        const scalar dP = t[k].second() - t[k-1].second();
-        num += pi/6*dP;
-        den += dP*(1/sqr(a) - 1/sqr(b))/(2*(b - a));
-    }
-    const scalar nHand = 1.3*pi*sqr(0.003)*0.002/((1 + 0.6)*num/den);
+    const scalar meanV =
+        specimenTest::closedFormMeanVolume(sieveDistribution::ottawa2030());
+    const scalar nHand = 1.3*pi*sqr(0.003)*0.002/((1 + 0.6)*meanV);
     EXPECT_EQ(n, cloud.size());
     EXPECT_EQ(n, prep.nGenerate());
     EXPECT_NEAR(n, nHand, 0.5 + 0.65);

@@ -27,7 +27,8 @@ Usage
     \verbatim
     forceModels     (... archimedesBuoyancy ...);
     \endverbatim
-    No coefficients.
+    No coefficients. The class is made by explicitFluidForce
+    (fluidForcePhysics.H).
 
 See also
     Foam::fluidForcePhysics
@@ -50,41 +51,8 @@ registerFluidForce(archimedesBuoyancy)
 namespace Foam
 {
 
-/*---------------------------------------------------------------------------*\
-                     Class archimedesBuoyancy Declaration
-\*---------------------------------------------------------------------------*/
-
-class archimedesBuoyancy
-:
-    public fluidForcePhysics
-{
-public:
-
-    // Static Data
-
-        //- Balanced inside the fluid equations (model A): not exchanged
-        static constexpr bool exchangedWithFluid = false;
-
-
-    // Constructors
-
-        //- Construct from its coefficients: it has none
-        using fluidForcePhysics::fluidForcePhysics;
-
-
-    // Member Functions
-
-        //- The explicit force [N]
-        vector force
-        (
-            const grain& p,
-            const fluidAtGrain&,
-            const fluidProperties& fluid
-        ) const
-        {
-            return -fluid.rho*p.volume()*fluid.g;
-        }
-};
+//- The force -rho_f g V_p [N]
+explicitFluidForce(archimedesBuoyancy, -fluid.rho*p.volume()*fluid.g);
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

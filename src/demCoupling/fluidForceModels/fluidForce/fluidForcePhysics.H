@@ -39,10 +39,18 @@ Description
     forceModels (makeFluidForce, fluidForce.H, in the generated
     fluidForce/fluidForces.C).
 
+    A model that is only an explicit force with no coefficients, not
+    exchanged with the fluid, is one line (explicitFluidForce below):
+    \verbatim
+    explicitFluidForce(pressureGradient, -p.volume()*f.gradP);
+    \endverbatim
+    the expression of its force [N] in p (grain), f (fluidAtGrain) and
+    fluid (fluidProperties).
+
 Usage
     pressureGradient.H is a model with an explicit force and no
-    coefficients, diFeliceDrag.H one with a drag coefficient and a
-    coefficient (its Coeffs sub-dictionary).
+    coefficients (explicitFluidForce), diFeliceDrag.H one with a drag
+    coefficient and a coefficient (its Coeffs sub-dictionary).
 
 SourceFiles
     fluidForcePhysics.H
@@ -125,6 +133,36 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- The class Foam::<Name> of a force that is only an explicit part, given by
+//  Expression in p (grain), f (fluidAtGrain) and fluid (fluidProperties),
+//  with no coefficients and not exchanged with the fluid (balanced inside
+//  the fluid equations, model A). Use inside namespace Foam.
+#define explicitFluidForce(Name, Expression)                                  \
+                                                                              \
+    class Name                                                                \
+    :                                                                         \
+        public fluidForcePhysics                                              \
+    {                                                                         \
+    public:                                                                   \
+                                                                              \
+        static constexpr bool exchangedWithFluid = false;                     \
+                                                                              \
+        using fluidForcePhysics::fluidForcePhysics;                           \
+                                                                              \
+        vector force                                                          \
+        (                                                                     \
+            const grain& p,                                                   \
+            const fluidAtGrain& f,                                            \
+            const fluidProperties& fluid                                      \
+        ) const                                                               \
+        {                                                                     \
+            return Expression;                                                \
+        }                                                                     \
+    }
+
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -28,7 +28,8 @@ Usage
     \verbatim
     forceModels     (... pressureGradient ...);
     \endverbatim
-    No coefficients.
+    No coefficients. The class is made by explicitFluidForce
+    (fluidForcePhysics.H).
 
 See also
     Foam::fluidForcePhysics
@@ -51,41 +52,8 @@ registerFluidForce(pressureGradient)
 namespace Foam
 {
 
-/*---------------------------------------------------------------------------*\
-                      Class pressureGradient Declaration
-\*---------------------------------------------------------------------------*/
-
-class pressureGradient
-:
-    public fluidForcePhysics
-{
-public:
-
-    // Static Data
-
-        //- Balanced inside the fluid equations (model A): not exchanged
-        static constexpr bool exchangedWithFluid = false;
-
-
-    // Constructors
-
-        //- Construct from its coefficients: it has none
-        using fluidForcePhysics::fluidForcePhysics;
-
-
-    // Member Functions
-
-        //- The explicit force [N]
-        vector force
-        (
-            const grain& p,
-            const fluidAtGrain& f,
-            const fluidProperties&
-        ) const
-        {
-            return -p.volume()*f.gradP;
-        }
-};
+//- The force -V_p grad(p), p in Pa [N]
+explicitFluidForce(pressureGradient, -p.volume()*f.gradP);
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -28,7 +28,8 @@ Usage
     \verbatim
     forceModels     (... viscousForce ...);
     \endverbatim
-    No coefficients.
+    No coefficients. The class is made by explicitFluidForce
+    (fluidForcePhysics.H).
 
 See also
     Foam::fluidForcePhysics
@@ -51,41 +52,8 @@ registerFluidForce(viscousForce)
 namespace Foam
 {
 
-/*---------------------------------------------------------------------------*\
-                        Class viscousForce Declaration
-\*---------------------------------------------------------------------------*/
-
-class viscousForce
-:
-    public fluidForcePhysics
-{
-public:
-
-    // Static Data
-
-        //- Balanced inside the fluid equations (model A): not exchanged
-        static constexpr bool exchangedWithFluid = false;
-
-
-    // Constructors
-
-        //- Construct from its coefficients: it has none
-        using fluidForcePhysics::fluidForcePhysics;
-
-
-    // Member Functions
-
-        //- The explicit force [N]
-        vector force
-        (
-            const grain& p,
-            const fluidAtGrain& f,
-            const fluidProperties&
-        ) const
-        {
-            return p.volume()*f.divTau;
-        }
-};
+//- The force V_p div(tau) [N]
+explicitFluidForce(viscousForce, p.volume()*f.divTau);
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -19,16 +19,9 @@ License
 Foam::autoPtr<Foam::turbulentDispersionModel>
 Foam::turbulentDispersionModel::New(const dictionary& couplingDict)
 {
-    const word modelName
+    return selectNamedModel<turbulentDispersionModel>
     (
-        couplingDict.getOrDefault<word>("turbulentDispersion", "none")
-    );
-
-    return selectModel<turbulentDispersionModel>
-    (
-        couplingDict,
-        "turbulentDispersion",
-        modelName
+        couplingDict, "turbulentDispersion", "none"
     )(couplingDict);
 }
 

@@ -22,16 +22,10 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
     const polyMesh& mesh
 )
 {
-    const word modelType
+    return selectNamedModel<voidFractionModel>
     (
-        dict.getOrDefault<word>("voidFractionModel", "divided")
-    );
-
-    return selectModel<voidFractionModel>(dict, "voidFractionModel", modelType)
-    (
-        dict,
-        mesh
-    );
+        dict, "voidFractionModel", "divided"
+    )(dict, mesh);
 }
 
 

@@ -29,7 +29,7 @@ Foam::cohesionModels::cementedBond::healedCohesionTypeNames
 
 Foam::cohesionModels::cementedBond::cementedBond(const dictionary& dict)
 :
-    cohesionModel(),
+    bondingCohesionModel(),
     meanTensileForce_
     (
         dict.subDict(typeName + "Coeffs").getCheck<scalar>
@@ -62,7 +62,7 @@ Foam::scalar Foam::cohesionModels::cementedBond::bondStrength
 }
 
 
-bool Foam::cohesionModels::cementedBond::cement
+void Foam::cohesionModels::cementedBond::makeBond
 (
     const contactPairCoefficients& c,
     const contactGeometry& g,
@@ -71,11 +71,6 @@ bool Foam::cohesionModels::cementedBond::cement
     contactHistory& h
 ) const
 {
-    if (g.overlap <= 0 || h.bond != contactHistory::bondState::none)
-    {
-        return false;
-    }
-
     const scalar Fb = bondStrength(idI, idJ);
 
     h.bond = contactHistory::bondState::intact;
@@ -90,7 +85,6 @@ bool Foam::cohesionModels::cementedBond::cement
         )
       : 0;
 
-    return true;
 }
 
 

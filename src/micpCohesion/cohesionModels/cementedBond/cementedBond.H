@@ -68,7 +68,7 @@ SourceFiles
 #ifndef cohesionModels_cementedBond_H
 #define cohesionModels_cementedBond_H
 
-#include "cohesionModel.H"
+#include "bondingCohesionModel.H"
 #include "sjkr.H"
 #include "sjkr2.H"
 #include "bondStrengthDistribution.H"
@@ -90,7 +90,7 @@ namespace cohesionModels
 
 class cementedBond
 :
-    public cohesionModel
+    public bondingCohesionModel
 {
 public:
 
@@ -179,9 +179,6 @@ public:
         explicit cementedBond(const dictionary& dict);
 
 
-    //- Destructor
-    virtual ~cementedBond() = default;
-
 
     // Member Functions
 
@@ -202,15 +199,9 @@ public:
         //- The tensile strength of the bond between idI and idJ [N]
         scalar bondStrength(const label idI, const label idJ) const;
 
-        //- Does the model cement contacts?
-        virtual bool bonds() const
-        {
-            return true;
-        }
-
-        //- Cement the contact of particles idI and idJ if they touch and
-        //  have never been bonded; returns true if a bond was made
-        virtual bool cement
+        //- Bond the touching, never bonded contact of particles idI and
+        //  idJ: strength F_b, cohesion energy density chi_b
+        virtual void makeBond
         (
             const contactPairCoefficients& c,
             const contactGeometry& g,

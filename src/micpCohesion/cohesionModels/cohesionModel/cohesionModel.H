@@ -101,9 +101,14 @@ public:
 
     // Public Classes
 
-        //- Base of the inline kernels: no bond in parallel with the contact
+        //- Base of the inline kernels: nothing to do on separation, no bond
+        //  in parallel with the contact (a kernel hides what it does)
         struct kernelBase
         {
+            //- The contact opened: nothing to do (default)
+            inline void separate(contactHistory&) const
+            {}
+
             //- Is there an intact bond in parallel with contact h?
             inline bool bonded(const contactHistory&) const
             {

@@ -19,9 +19,7 @@ License
 Foam::autoPtr<Foam::cohesionModel>
 Foam::cohesionModel::New(const dictionary& dict)
 {
-    const word modelType(dict.get<word>("cohesionModel"));
-
-    return selectModel<cohesionModel>(dict, "cohesionModel", modelType)(dict);
+    return selectNamedModel<cohesionModel>(dict, "cohesionModel")(dict);
 }
 
 

@@ -70,10 +70,6 @@ public:
         {
             return 0;
         }
-
-        //- The contact opened: nothing to do
-        inline void separate(contactHistory&) const
-        {}
     };
 
 
@@ -85,22 +81,7 @@ public:
 
         //- Construct from the contact law dictionary
         explicit noCohesion(const dictionary&)
-        :
-            cohesionModel()
         {}
-
-
-    //- Destructor
-    virtual ~noCohesion() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

@@ -17,7 +17,7 @@ License
 
 Foam::cohesionModels::parallelBond::parallelBond(const dictionary& dict)
 :
-    cohesionModel(),
+    bondingCohesionModel(),
     coeffs_(),
     distribution_()
 {
@@ -124,7 +124,7 @@ Foam::scalar Foam::cohesionModels::parallelBond::strengthFactor
 }
 
 
-bool Foam::cohesionModels::parallelBond::cement
+void Foam::cohesionModels::parallelBond::makeBond
 (
     const contactPairCoefficients& c,
     const contactGeometry& g,
@@ -133,11 +133,6 @@ bool Foam::cohesionModels::parallelBond::cement
     contactHistory& h
 ) const
 {
-    if (g.wall || g.overlap <= 0 || h.bond != contactHistory::bondState::none)
-    {
-        return false;
-    }
-
     h.bond = contactHistory::bondState::intact;
     h.bondCohesionEnergyDensity = strengthFactor(idI, idJ);
     h.bondNormalForce = 0;
@@ -145,7 +140,6 @@ bool Foam::cohesionModels::parallelBond::cement
     h.bondTwistingMoment = 0;
     h.bondBendingMoment = Zero;
 
-    return true;
 }
 
 

@@ -119,7 +119,8 @@ SourceFiles
 #ifndef cohesionModels_parallelBond_H
 #define cohesionModels_parallelBond_H
 
-#include "cohesionModel.H"
+#include "bondingCohesionModel.H"
+#include "noCohesion.H"
 #include "bondStrengthDistribution.H"
 #include "contactGeometry.H"
 #include "contactHistory.H"
@@ -142,7 +143,7 @@ namespace cohesionModels
 
 class parallelBond
 :
-    public cohesionModel
+    public bondingCohesionModel
 {
 public:
 
@@ -167,8 +168,11 @@ public:
     };
 
 
-    //- The inline kernel
+    //- The inline kernel: no cohesion in the normal force (noCohesion's),
+    //  the bond in parallel with the contact (bonded, bondForce)
     struct kernel
+    :
+        public noCohesion::kernel
     {
         //- Radius multiplier lambda (used if bondRadius <= 0)
         scalar radiusMultiplier;
@@ -220,23 +224,6 @@ public:
             s.ks = shearStiffness > 0 ? shearStiffness : s.kn/stiffnessRatio;
             return s;
         }
-
-        //- No cohesion in the normal force (the bond is added by
-        //  bondForce, in parallel)
-        inline scalar normalForce
-        (
-            const contactPairCoefficients&,
-            const contactGeometry&,
-            contactHistory&
-        ) const
-        {
-            return 0;
-        }
-
-        //- The contact opened: an intact bond holds (bondForce), nothing
-        //  else to do
-        inline void separate(contactHistory&) const
-        {}
 
         //- Is the bond of h intact?
         inline bool bonded(const contactHistory& h) const
@@ -358,9 +345,6 @@ public:
         explicit parallelBond(const dictionary& dict);
 
 
-    //- Destructor
-    virtual ~parallelBond() = default;
-
 
     // Member Functions
 
@@ -373,16 +357,15 @@ public:
         //- The relative strength s of the bond between idI and idJ
         scalar strengthFactor(const label idI, const label idJ) const;
 
-        //- Does the model cement contacts?
-        virtual bool bonds() const
+        //- Never a wall contact
+        virtual bool bondsTo(const contactGeometry& g) const
         {
-            return true;
+            return !g.wall;
         }
 
-        //- Bond the contact of particles idI and idJ if they touch (d_n > 0)
-        //  and have never been bonded (stress-free); true if bonded. Never
-        //  with a wall.
-        virtual bool cement
+        //- Bond the touching, never bonded contact of particles idI and
+        //  idJ, stress-free
+        virtual void makeBond
         (
             const contactPairCoefficients& c,
             const contactGeometry& g,

@@ -85,10 +85,6 @@ struct sjkrKernel
     {
         return -c.cohesionEnergyDensity*Area::contactArea(g);
     }
-
-    //- The contact opened: nothing to do
-    inline void separate(contactHistory&) const
-    {}
 };
 
 
@@ -146,22 +142,7 @@ public:
 
         //- Construct from the contact law dictionary
         explicit sjkr(const dictionary&)
-        :
-            cohesionModel()
         {}
-
-
-    //- Destructor
-    virtual ~sjkr() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

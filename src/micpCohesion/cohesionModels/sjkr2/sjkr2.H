@@ -89,22 +89,7 @@ public:
 
         //- Construct from the contact law dictionary
         explicit sjkr2(const dictionary&)
-        :
-            cohesionModel()
         {}
-
-
-    //- Destructor
-    virtual ~sjkr2() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

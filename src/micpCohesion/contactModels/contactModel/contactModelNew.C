@@ -19,9 +19,7 @@ License
 Foam::autoPtr<Foam::contactModel>
 Foam::contactModel::New(const dictionary& dict)
 {
-    const word modelType(dict.get<word>("contactModel"));
-
-    return selectModel<contactModel>(dict, "contactModel", modelType)(dict);
+    return selectNamedModel<contactModel>(dict, "contactModel")(dict);
 }
 
 

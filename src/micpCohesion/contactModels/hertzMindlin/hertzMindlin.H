@@ -116,19 +116,6 @@ public:
         :
             contactModel(dict, typeName)
         {}
-
-
-    //- Destructor
-    virtual ~hertzMindlin() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

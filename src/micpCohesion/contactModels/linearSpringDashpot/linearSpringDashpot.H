@@ -119,20 +119,10 @@ public:
         explicit linearSpringDashpot(const dictionary& dict);
 
 
-    //- Destructor
-    virtual ~linearSpringDashpot() = default;
-
-
     // Member Functions
 
         //- Set k_n, k_t of every pair
         virtual void setCoefficients(contactPairCoefficients& c) const;
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

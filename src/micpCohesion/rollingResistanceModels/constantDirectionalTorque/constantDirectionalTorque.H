@@ -71,16 +71,7 @@ public:
     struct kernel
     {
         //- Add the rolling torque
-        inline void apply
-        (
-            const contactPairCoefficients& c,
-            const contactGeometry& g,
-            const contactStiffness&,
-            const scalar normalForce,
-            const scalar,
-            contactHistory&,
-            contactForce& f
-        ) const
+        inline void apply(applyKernelParameters) const
         {
             const vector wr(g.omegaI - g.omegaJ);
             const scalar wrMag = mag(wr);
@@ -94,9 +85,7 @@ public:
                 );
                 Tr -= (Tr & g.normal)*g.normal;
 
-                f.rollingTorque = Tr;
-                f.torqueI += Tr;
-                f.torqueJ -= Tr;
+                f.addRollingTorque(Tr);
             }
         }
     };
@@ -110,22 +99,7 @@ public:
 
         //- Construct from the contact law dictionary
         explicit constantDirectionalTorque(const dictionary&)
-        :
-            rollingResistanceModel()
         {}
-
-
-    //- Destructor
-    virtual ~constantDirectionalTorque() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

@@ -73,16 +73,7 @@ public:
     struct kernel
     {
         //- Update the rolling spring and add its torque
-        inline void apply
-        (
-            const contactPairCoefficients& c,
-            const contactGeometry& g,
-            const contactStiffness& k,
-            const scalar normalForce,
-            const scalar deltaT,
-            contactHistory& h,
-            contactForce& f
-        ) const
+        inline void apply(applyKernelParameters) const
         {
             const vector& en = g.normal;
             vector wr(g.omegaI - g.omegaJ);
@@ -103,9 +94,7 @@ public:
                 Mr *= MrMax/MrMag;
             }
 
-            f.rollingTorque = Mr;
-            f.torqueI += Mr;
-            f.torqueJ -= Mr;
+            f.addRollingTorque(Mr);
         }
     };
 
@@ -118,22 +107,7 @@ public:
 
         //- Construct from the contact law dictionary
         explicit epsd(const dictionary&)
-        :
-            rollingResistanceModel()
         {}
-
-
-    //- Destructor
-    virtual ~epsd() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

@@ -60,16 +60,7 @@ public:
     struct kernel
     {
         //- No rolling torque
-        inline void apply
-        (
-            const contactPairCoefficients&,
-            const contactGeometry&,
-            const contactStiffness&,
-            const scalar,
-            const scalar,
-            contactHistory&,
-            contactForce&
-        ) const
+        inline void apply(applyKernelParameters) const
         {}
     };
 
@@ -82,22 +73,7 @@ public:
 
         //- Construct from the contact law dictionary
         explicit noRollingResistance(const dictionary&)
-        :
-            rollingResistanceModel()
         {}
-
-
-    //- Destructor
-    virtual ~noRollingResistance() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

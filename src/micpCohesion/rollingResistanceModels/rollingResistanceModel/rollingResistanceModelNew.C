@@ -19,16 +19,9 @@ License
 Foam::autoPtr<Foam::rollingResistanceModel>
 Foam::rollingResistanceModel::New(const dictionary& dict)
 {
-    const word modelType
+    return selectNamedModel<rollingResistanceModel>
     (
-        dict.getOrDefault<word>("rollingResistanceModel", "none")
-    );
-
-    return selectModel<rollingResistanceModel>
-    (
-        dict,
-        "rollingResistanceModel",
-        modelType
+        dict, "rollingResistanceModel", "none"
     )(dict);
 }
 

@@ -99,16 +99,7 @@ public:
         //- Add the tangential force and torques of one contact to f, updating
         //  the spring in h. normalForce: the signed normal force of the
         //  Coulomb limit (Hertz + damping, or total with tangentialReduce).
-        inline void apply
-        (
-            const contactPairCoefficients& c,
-            const contactGeometry& g,
-            const contactStiffness& k,
-            const scalar normalForce,
-            const scalar deltaT,
-            contactHistory& h,
-            contactForce& f
-        ) const
+        inline void apply(applyKernelParameters) const
         {
             const vector& en = g.normal;
             const scalar cI = g.radiusI - 0.5*g.overlap;
@@ -165,19 +156,6 @@ public:
         //- Construct from the contact law dictionary
         explicit tangentialHistory(const dictionary&)
         {}
-
-
-    //- Destructor
-    virtual ~tangentialHistory() = default;
-
-
-    // Member Functions
-
-        //- The inline kernel
-        kernel makeKernel() const
-        {
-            return kernel();
-        }
 };
 
 

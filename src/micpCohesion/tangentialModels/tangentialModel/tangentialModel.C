@@ -13,6 +13,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "tangentialModel.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -30,29 +31,17 @@ Foam::autoPtr<Foam::tangentialModel> Foam::tangentialModel::New
     const dictionary& dict
 )
 {
-    const bool given = dict.found("tangentialModel");
     const word modelType
     (
         dict.getOrDefault<word>("tangentialModel", "history")
     );
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "tangentialModel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
+    const dictionaryConstructorPtr cstr =
+        selectModel<tangentialModel>(dict, "tangentialModel", modelType);
 
     Info<< "    tangentialModel " << modelType
-        << (given ? "" : " (default)") << nl;
+        << (dict.found("tangentialModel") ? "" : " (default)") << nl;
 
-    return autoPtr<tangentialModel>(cstrIter()(dict));
+    return autoPtr<tangentialModel>(cstr(dict));
 }
 
 
