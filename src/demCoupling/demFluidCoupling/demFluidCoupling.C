@@ -469,7 +469,7 @@ Foam::demFluidCoupling::demFluidCoupling
 
     const fluidForceModel::fluidProperties fluid{rho_, nu, cloud.gravity()};
 
-    nearBedForcing_ = nearBedForcingModel::New(dict_, nu);
+    nearBedForcing_ = nearBedForcingModel::New(dict_, nu, mesh.time());
 
     const wordList modelNames(dict_.get<wordList>("forceModels"));
     // A model listed twice would apply its force twice

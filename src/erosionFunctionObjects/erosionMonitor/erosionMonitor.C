@@ -57,6 +57,70 @@ const Foam::demCloud& Foam::functionObjects::erosionMonitor::cloud() const
 }
 
 
+Foam::scalar Foam::functionObjects::erosionMonitor::start() const
+{
+    return erosionStartGiven_ ? erosionStart_ : times_.first();
+}
+
+
+Foam::scalarList Foam::functionObjects::erosionMonitor::referenceHeights
+(
+    label& nSamples
+) const
+{
+    nSamples = 0;
+    if (initialHeightGiven_)
+    {
+        return scalarList(names_.size(), initialHeightValue_);
+    }
+    scalarList h0(names_.size());
+    forAll(h0, i)
+    {
+        h0[i] =
+            erosionSummary::referenceHeight
+            (
+                times_, heights_[i], start(), referenceTime_, nSamples
+            );
+    }
+    return h0;
+}
+
+
+void Foam::functionObjects::erosionMonitor::setReference()
+{
+    if
+    (
+        referenceSet_
+     || times_.empty()
+     || times_.last() < start() - 0.5*time_.deltaTValue()
+    )
+    {
+        return;
+    }
+    label nSamples = 0;
+    referenceHeights_ = referenceHeights(nSamples);
+    referenceSet_ = true;
+
+    Info<< type() << " " << name() << ": reference heights of the "
+        << protrusion_ << " m drop (";
+    if (initialHeightGiven_)
+    {
+        Info<< "initialHeight";
+    }
+    else
+    {
+        Info<< "the unfiltered surface before erosionStart " << start()
+            << " s, mean of " << nSamples << " samples";
+    }
+    Info<< "):";
+    forAll(names_, i)
+    {
+        Info<< " " << names_[i] << " " << referenceHeights_[i];
+    }
+    Info<< " m" << nl << endl;
+}
+
+
 void Foam::functionObjects::erosionMonitor::summarise()
 {
     if (summarised_)
@@ -71,7 +135,7 @@ void Foam::functionObjects::erosionMonitor::summarise()
         return;
     }
 
-    const scalar start = erosionStartGiven_ ? erosionStart_ : times_.first();
+    const scalar start = this->start();
 
     List<scalarList> heights(heights_.size());
     forAll(heights, i)
@@ -83,11 +147,17 @@ void Foam::functionObjects::erosionMonitor::summarise()
     (
         times_,
         heights,
-        initialHeightGiven_ ? initialHeights_ : scalarList(),
+        // the references of stopWhenEroded: initialHeight, or (empty)
+        // erosionSummary::referenceHeight over referenceTime_, as in
+        // referenceHeights()
+        initialHeightGiven_
+      ? scalarList(names_.size(), initialHeightValue_)
+      : scalarList(),
         start,
         cutoffFrequency_,
         protrusion_,
-        names_
+        names_,
+        referenceTime_
     );
 
     // Mean applied shear stress over the analysed interval
@@ -295,6 +365,7 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     protrusion_(erosionSignalAnalysis::protrusionDefault),
     initialHeightGiven_(false),
     initialHeightValue_(0),
+    referenceTime_(GREAT),
     erosionStartGiven_(false),
     erosionStart_(0),
     cutoffFrequency_(10),
@@ -308,6 +379,8 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     stallTolerance_(1e-5),
     stalled_(false),
     initialHeights_(),
+    referenceHeights_(),
+    referenceSet_(false),
     allErodedSince_(-1),
     stopRequested_(false),
     summaryDir_(),
@@ -364,8 +437,10 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     // The state at the start time (the function objects are constructed
     // before the first time step, after the solver has built the cloud):
     // the initial heights and the specimen grains, or at a restart the
-    // next sample of the series
+    // next sample of the series; the reference heights if the series has
+    // reached erosionStart
     sample();
+    setReference();
 }
 
 
@@ -424,6 +499,19 @@ bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
         dict.readIfPresent("initialHeight", initialHeightValue_);
 
     erosionStartGiven_ = dict.readIfPresent("erosionStart", erosionStart_);
+
+    // The span before erosionStart averaged into the reference heights
+    // (default: every sample before it)
+    referenceTime_ = GREAT;
+    if (dict.found("referenceTime"))
+    {
+        referenceTime_ =
+            dict.getCheck<scalar>
+            (
+                "referenceTime",
+                [](const scalar x) { return x >= 0; }
+            );
+    }
 
     cutoffFrequency_ =
         dict.getCheckOrDefault<scalar>
@@ -491,6 +579,25 @@ bool Foam::functionObjects::erosionMonitor::read(const dictionary& dict)
         << "    region             " << -s.depth() << " m <= h <= "
         << s.regionTop() << " m" << nl
         << "    protrusion         " << protrusion_ << " m" << nl
+        << "    reference height   ";
+    if (initialHeightGiven_)
+    {
+        Info<< "initialHeight " << initialHeightValue_ << " m" << nl;
+    }
+    else
+    {
+        Info<< "mean of the unfiltered surface over ";
+        if (referenceTime_ < GREAT)
+        {
+            Info<< "the last " << referenceTime_ << " s";
+        }
+        else
+        {
+            Info<< "all samples";
+        }
+        Info<< " up to erosionStart" << nl;
+    }
+    Info
         << "    cutoff frequency   " << cutoffFrequency_ << " Hz" << nl;
     if (shearStressFrom_.size())
     {
@@ -618,6 +725,7 @@ void Foam::functionObjects::erosionMonitor::sample()
 bool Foam::functionObjects::erosionMonitor::execute()
 {
     sample();
+    setReference();
 
     if (stopRequested_ || times_.empty())
     {
@@ -638,11 +746,13 @@ bool Foam::functionObjects::erosionMonitor::execute()
 void Foam::functionObjects::erosionMonitor::stopIfEroded()
 {
     const scalar t = time_.value();
-    bool allEroded = !erosionStartGiven_ || t >= erosionStart_;
+    // Below the reference of the summary (setReference: from erosionStart)
+    bool allEroded = referenceSet_;
     forAll(names_, i)
     {
         allEroded =
-            allEroded && initialHeights_[i] - heights_[i].last() >= protrusion_;
+            allEroded
+         && referenceHeights_[i] - heights_[i].last() >= protrusion_;
     }
     if (!allEroded)
     {
@@ -655,7 +765,7 @@ void Foam::functionObjects::erosionMonitor::stopIfEroded()
     else if (t - allErodedSince_ >= stopDelay_ - 0.5*time_.deltaTValue())
     {
         Info<< type() << " " << name() << ": every channel has stayed "
-            << protrusion_ << " m below its initial height since t = "
+            << protrusion_ << " m below its reference height since t = "
             << allErodedSince_ << " s: stopping the run (stopWhenEroded)"
             << nl << endl;
         const_cast<Time&>(time_).stopAt(Time::stopAtControls::saWriteNow);
@@ -832,6 +942,8 @@ bool Foam::functionObjects::erosionMonitor::readState()
     const scalar tNow = time_.value() - 0.5*time_.deltaTValue();
 
     initialHeights_ = initialHeights;
+    // the reference heights again from the series (setReference)
+    referenceSet_ = false;
     times_.clear();
     forAll(heights_, i)
     {

@@ -37,9 +37,8 @@ Description
       the height series from erosionStart, i.e. per channel the erosion time
       t_e at which the low-pass filtered surface (FFTW, Gaussian, cutoff
       cutoffFrequency) has dropped by the protrusion h_p = 1 mm below the
-      initial height (initialHeight if given, else the filtered height at
-      erosionStart, as the paper picks it from the signal), or "no
-      erosion" with the lower bound, and the erosion rate
+      reference height h_0,i of the channel, or "no erosion" with the
+      lower bound, and the erosion rate
       \f[
           \dot z = \frac{h_p}{\overline{t_e}} \quad [mm/h]
       \f]
@@ -65,6 +64,19 @@ Description
       bound "<B", B = h_p/duration (zdot < B, efaErosionCurve's bound
       marker), with a comment line saying so, and the summary and the log
       give erosionRateKind upperBound: never a rate of 0.
+
+    The reference height h_0,i, one definition for the summary and for
+    stopWhenEroded (erosionSummary::referenceHeight, set once at the first
+    sample at or after erosionStart and printed in the log and the
+    summary): initialHeight if given, else the mean of the unfiltered
+    heights of the channel at the samples of the last referenceTime
+    before and at erosionStart (default: every sample from the start of
+    the run), i.e. the surface before the release, where no grain moves;
+    a run with no sample before erosionStart has its first. Not the
+    filtered height at erosionStart: the centred filter mixes the samples
+    after the release into it, and the grains lifted over the windows
+    right after the release raise it by up to 1 mm (issue 16,
+    tutorials/efa/PROTOCOL.md Sec. 5).
 
     \vartable
         h       | height of a grain centre above the specimen top plane [m]
@@ -137,7 +149,8 @@ Usage
         depth         | specimen depth below its top [m]   | no       | 0.01
         regionTop     | highest grain centre of the specimen region [m] | no | 0.002
         protrusion    | protrusion thickness h_p [m]       | no       | 0.001
-        initialHeight | initial surface height of all channels [m] | no | filtered, at erosionStart
+        initialHeight | reference height of all channels [m] | no | the surface before erosionStart
+        referenceTime | span before erosionStart averaged into the reference [s] | no | all samples
         erosionStart  | start of erosion, e.g. the release of the grains [s] | no | start time
         cutoffFrequency | low-pass cutoff [Hz], 0: none    | no       | 10
         shearStressFrom | name of the efaWallShearStress function object | no |
@@ -154,7 +167,7 @@ Usage
 
     With stopWhenEroded the run ends early (Time stopAt writeNow, so the
     state is written and the summary made) once the unfiltered surface of
-    every channel has stayed at least h_p below its initial height for
+    every channel has stayed at least h_p below its reference height for
     stopDelay: the protrusion is gone and the rest of the run would only
     repeat the same erosion times. stopDelay must exceed the filter's
     support (a few sigma_t) so that the filtered crossing is inside the
@@ -236,6 +249,10 @@ class erosionMonitor
         bool initialHeightGiven_;
         scalar initialHeightValue_;
 
+        //- Span before erosionStart averaged into the reference [s]
+        //  (GREAT: all samples)
+        scalar referenceTime_;
+
         //- Start of erosion [s] (given, or the first execute)
         bool erosionStartGiven_;
         scalar erosionStart_;
@@ -267,6 +284,11 @@ class erosionMonitor
 
             //- Initial heights per channel [m] (set at the first execute)
             scalarList initialHeights_;
+
+            //- The reference of the 1 mm drop per channel [m], and whether
+            //  it is set (at the first sample at or after erosionStart)
+            scalarList referenceHeights_;
+            bool referenceSet_;
 
             //- Since when every channel has been eroded [s] (-1: not now),
             //  and whether the stop has been requested
@@ -315,8 +337,18 @@ class erosionMonitor
         //  row
         void sample();
 
+        //- The start of erosion [s]: given, or the first sample
+        scalar start() const;
+
+        //- The reference heights [m] of the series so far and the number
+        //  of samples averaged (0: given)
+        scalarList referenceHeights(label& nSamples) const;
+
+        //- Set the reference heights once the series reaches erosionStart
+        void setReference();
+
         //- stopWhenEroded: request the stop once every channel has been
-        //  h_p below its initial height for stopDelay
+        //  h_p below its reference height for stopDelay
         void stopIfEroded();
 
         //- stopWhenStalled: request the stop once no channel's surface has

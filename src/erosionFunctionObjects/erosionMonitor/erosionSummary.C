@@ -27,7 +27,8 @@ Foam::erosionSummary::erosionSummary
     const scalar erosionStart,
     const scalar cutoffFrequency,
     const scalar protrusion,
-    const wordList& names
+    const wordList& names,
+    const scalar referenceTime
 )
 :
     names_(names),
@@ -38,6 +39,8 @@ Foam::erosionSummary::erosionSummary
     nSamples_(0),
     eroded_(names.size(), false),
     erosionTime_(names.size(), Zero),
+    referenceHeights_(names.size(), Zero),
+    nReferenceSamples_(0),
     drop_(names.size(), Zero)
 {
     if
@@ -45,13 +48,14 @@ Foam::erosionSummary::erosionSummary
         heights.size() != names_.size()
      || (initialHeights.size() && initialHeights.size() != names_.size())
      || !(protrusion_ > 0)
+     || !(referenceTime >= 0)
     )
     {
         FatalErrorInFunction
             << names_.size() << " channels, " << heights.size()
             << " height series and " << initialHeights.size()
             << " initial heights, protrusion " << protrusion_
-            << exit(FatalError);
+            << ", reference time " << referenceTime << exit(FatalError);
     }
 
     // The samples at or after the start of erosion
@@ -109,6 +113,24 @@ Foam::erosionSummary::erosionSummary
         h[i] = resample(t, y, te);
     }
 
+    // The references of the drop: given, or the surface before the release
+    if (initialHeights.size())
+    {
+        referenceHeights_ = initialHeights;
+    }
+    else
+    {
+        forAll(heights, i)
+        {
+            referenceHeights_[i] =
+                referenceHeight
+                (
+                    times, heights[i], erosionStart, referenceTime,
+                    nReferenceSamples_
+                );
+        }
+    }
+
     // First pass: the filtered first samples H_i
     const erosionSignalAnalysis first
     (
@@ -117,16 +139,12 @@ Foam::erosionSummary::erosionSummary
 
     forAll(h, i)
     {
-        // The given initial height relative to the filtered first sample
-        // (none given: the filtered first sample itself)
-        const scalar offset =
-            initialHeights.size()
-          ? initialHeights[i] - first.filtered(i).first()
-          : 0;
+        // The reference relative to the filtered first sample
+        const scalar offset = referenceHeights_[i] - first.filtered(i).first();
         const scalar hpi = protrusion_ - offset;
 
-        // the drop from the initial height to the last sample
-        drop_[i] = first.filtered(i).first() + offset - h[i].last();
+        // the drop from the reference to the last sample
+        drop_[i] = referenceHeights_[i] - h[i].last();
 
         if (mag(offset) <= 1e-12*protrusion_)
         {
@@ -163,7 +181,69 @@ Foam::erosionSummary::erosionSummary
 }
 
 
+Foam::erosionSummary::erosionSummary
+(
+    const UList<scalar>& times,
+    const UList<scalarList>& heights,
+    const UList<scalar>& initialHeights,
+    const scalar erosionStart,
+    const scalar cutoffFrequency,
+    const scalar protrusion,
+    const wordList& names
+)
+:
+    erosionSummary
+    (
+        times, heights, initialHeights, erosionStart, cutoffFrequency,
+        protrusion, names, GREAT
+    )
+{}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::erosionSummary::referenceHeight
+(
+    const UList<scalar>& t,
+    const UList<scalar>& h,
+    const scalar erosionStart,
+    const scalar referenceTime,
+    label& nSamples
+)
+{
+    if (t.empty() || h.size() != t.size())
+    {
+        FatalErrorInFunction
+            << t.size() << " sample times and " << h.size() << " heights:"
+            << " no reference height" << exit(FatalError);
+    }
+
+    // The samples at or before the start of erosion, over referenceTime
+    // (the same round-off tolerance as the analysed samples' selection)
+    const scalar eps = 1e-12*max(mag(erosionStart), 1);
+    const scalar from =
+        referenceTime < GREAT ? erosionStart - referenceTime : -GREAT;
+    nSamples = 0;
+    scalar sum = 0;
+    forAll(t, j)
+    {
+        if (t[j] <= erosionStart + eps && t[j] >= from - eps)
+        {
+            sum += h[j];
+            ++nSamples;
+        }
+    }
+    if (nSamples == 0)
+    {
+        // Nothing before the release (a run that starts at it): its first
+        // sample
+        nSamples = 1;
+        return h[0];
+    }
+    return sum/nSamples;
+}
+
+
 
 Foam::scalarList Foam::erosionSummary::resample
 (
@@ -304,6 +384,13 @@ void Foam::erosionSummary::write(Ostream& os) const
     os.writeEntry("firstSample", startTime_);
     os.writeEntry("duration", duration());
     os.writeEntry("protrusion", protrusion_);
+    // The reference of the 1 mm drop per channel (given, or the mean of the
+    // unfiltered surface before the release over nReferenceSamples)
+    forAll(names_, i)
+    {
+        os.writeEntry(word("referenceHeight" + names_[i]), referenceHeights_[i]);
+    }
+    os.writeEntry("referenceSamples", nReferenceSamples_);
     forAll(names_, i)
     {
         if (eroded_[i])

@@ -23,14 +23,23 @@ Description
        grains) are kept and resampled by linear interpolation onto as many
        evenly spaced times over the same interval (the analysis needs even
        spacing; a run with a fixed time step is unchanged by this);
-    2. per channel i the crossing is picked where the low-pass filtered
-       height has dropped by h_p below the initial height h_0,i (the height
-       at the first execute of the monitor, or given): the analysis
-       measures the drop from its filtered first sample H_i, so it is run
-       with the protrusion h_p - (h_0,i - H_i) per channel. A channel whose
-       height is already h_p below h_0,i at t_0 eroded at t_0. With no
-       initial heights given, h_0,i = H_i (as erosionSignalAnalysis: the
-       filtered height at the start of erosion);
+    2. the reference of the drop per channel, h_0,i: given (the monitor's
+       initialHeight), or referenceHeight(), the mean of the unfiltered
+       heights of the samples at or before t_0, over the last
+       referenceTime before it (default: all of them), i.e. the surface
+       before the release, where no grain moves (frozen); a series with
+       no sample before t_0 has its first sample. Not the filtered height
+       at t_0: the centred filter mixes the samples after the release into
+       it, and the grains lifted over the windows right after the release
+       raise it (CC4 at 0.47 m/s: 1.3 -> 2.3 mm for 20-40 ms), so that a
+       surface that never went 1 mm below its start was read as eroded
+       (issue 16; tutorials/efa/PROTOCOL.md Sec. 5). The monitor's
+       stopWhenEroded measures from the same referenceHeight();
+    per channel i the crossing is picked where the low-pass filtered
+       height has dropped to h_0,i - h_p: the analysis measures the drop
+       from its filtered first sample H_i, so it is run with the
+       protrusion h_p - (h_0,i - H_i) per channel. A channel whose height
+       is already h_p below h_0,i at t_0 eroded at t_0;
     3. erosion time per channel from t_0 (erosionStart), "no erosion"
        with the lower bound (from t_0 to the last sample) otherwise, and
        \f[
@@ -111,7 +120,13 @@ class erosionSummary
         boolList eroded_;
         scalarList erosionTime_;
 
-        //- Per channel: drop from the initial height to the last sample [m]
+        //- Per channel: the reference of the drop h_0,i [m]
+        scalarList referenceHeights_;
+
+        //- Number of samples averaged into each reference (0: given)
+        label nReferenceSamples_;
+
+        //- Per channel: drop from the reference to the last sample [m]
         scalarList drop_;
 
 
@@ -119,10 +134,26 @@ public:
 
     // Constructors
 
-        //- Construct from the sample times [s] (increasing), per-channel
-        //  heights [m], initial heights [m] (or empty: the filtered
-        //  heights at the start), the start of erosion [s], the
-        //  cutoff frequency [Hz] and the protrusion [m]
+        //- Construct from the sample times [s] (increasing, those before
+        //  the start of erosion included), per-channel heights [m], the
+        //  references of the drop [m] (or empty: referenceHeight() of each
+        //  channel), the start of erosion [s], the cutoff frequency [Hz],
+        //  the protrusion [m], the names and the span of the reference
+        //  before the start of erosion [s]
+        erosionSummary
+        (
+            const UList<scalar>& times,
+            const UList<scalarList>& heights,
+            const UList<scalar>& initialHeights,
+            const scalar erosionStart,
+            const scalar cutoffFrequency,
+            const scalar protrusion,
+            const wordList& names,
+            const scalar referenceTime
+        );
+
+        //- Construct as above with the reference over all the samples
+        //  before the start of erosion
         erosionSummary
         (
             const UList<scalar>& times,
@@ -136,6 +167,22 @@ public:
 
 
     // Member Functions
+
+        //- The reference of the drop of one channel [m], the one definition
+        //  of "the surface before erosion" for the summary and for
+        //  stopWhenEroded: the mean of the unfiltered heights h of the
+        //  samples at times t with erosionStart - referenceTime <= t <=
+        //  erosionStart (the surface before the release); no such sample:
+        //  the first sample. nSamples: how many were averaged. Needs at
+        //  least one sample
+        static scalar referenceHeight
+        (
+            const UList<scalar>& t,
+            const UList<scalar>& h,
+            const scalar erosionStart,
+            const scalar referenceTime,
+            label& nSamples
+        );
 
         //- Resample (t, y) by linear interpolation onto the times tNew
         static scalarList resample
@@ -161,6 +208,18 @@ public:
         const wordList& names() const
         {
             return names_;
+        }
+
+        //- The reference of the drop of channel i [m]
+        scalar referenceHeight(const label i) const
+        {
+            return referenceHeights_[i];
+        }
+
+        //- Number of samples averaged into each reference (0: given)
+        label nReferenceSamples() const
+        {
+            return nReferenceSamples_;
         }
 
         //- Protrusion thickness h_p [m]
@@ -222,7 +281,7 @@ public:
         scalar descentRate() const;
 
         //- Descent rate over the whole run [mm/h]: the mean drop of all
-        //  channels from their initial height to the last sample over
+        //  channels from their reference height to the last sample over
         //  the duration (0 if not valid)
         scalar runDescentRate() const;
 

@@ -16,7 +16,8 @@ Description
     tolerances from the sampling error of a record of finite length), T
     from wall units, the drag factor max(0, 1 + r), the same sequence for
     the same seed (another for another seed), the value of a time index the
-    same whether reached step by step or directly (a restart), the exposed
+    same whether reached step by step or directly (a restart by the replay),
+    a restart from the written state (bit for bit, nothing replayed), the exposed
     region, and the errors of bad input. 'none' changes nothing.
 
 \*---------------------------------------------------------------------------*/
@@ -24,6 +25,7 @@ Description
 #include "wallShearFluctuation.H"
 #include "noNearBedForcing.H"
 #include "IStringStream.H"
+#include "OStringStream.H"
 
 #undef Log
 #include <gtest/gtest.h>
@@ -252,6 +254,61 @@ TEST(wallShearFluctuation, restartReplaysTheSequence)
     EXPECT_EQ(restarted.fluctuation(N, dt), values[N]);
     EXPECT_EQ(restarted.fluctuation(N/2, dt), values[N/2]);
     EXPECT_EQ(run.fluctuation(10, dt), values[10]);
+}
+
+
+// Restart from the written state (nearBedForcingState, what a restarted
+// run reads from <time>/uniform/nearBedForcing): after the 100,040 steps
+// of a capped sweep run (50.02 s of 0.5 ms) the state is written at 17
+// digits and read into a new model, which continues with the values of the
+// uninterrupted run, bit for bit, having drawn nothing to get there (the
+// replay from the seed draws every one of the 100,040 steps); a state of
+// another seed is refused (the replay then gives that seed's sequence).
+TEST(wallShearFluctuation, restartFromTheWrittenState)
+{
+    const scalar dt = 5e-4;
+    const label N = 100040;
+    const label M = 1000;
+    const string coeffs("frictionVelocity 0.0124; seed 3;");
+
+    wallShearFluctuation run(coupling(coeffs), nu);
+    for (label i = 0; i <= N; ++i)
+    {
+        run.fluctuation(i, dt);
+    }
+    OStringStream os;
+    os.precision(17);
+    run.writeState(os);
+    IStringStream is(os.str());
+    const dictionary state(is);
+
+    scalarList values(M + 1);
+    forAll(values, k)
+    {
+        values[k] = run.fluctuation(N + k, dt);
+    }
+
+    wallShearFluctuation restarted(coupling(coeffs), nu);
+    ASSERT_TRUE(restarted.readState(state));
+    EXPECT_EQ(restarted.fluctuation(N, dt), values[0]);
+    EXPECT_EQ(restarted.nDrawn(), 0);
+    label nDiffer = 0;
+    for (label k = 1; k <= M; ++k)
+    {
+        nDiffer += (restarted.fluctuation(N + k, dt) != values[k]);
+    }
+    EXPECT_EQ(nDiffer, 0);
+    EXPECT_EQ(restarted.nDrawn(), M);
+
+    // Without the state: the same value, by the replay of every step
+    wallShearFluctuation replayed(coupling(coeffs), nu);
+    EXPECT_EQ(replayed.fluctuation(N, dt), values[0]);
+    EXPECT_EQ(replayed.nDrawn(), N);
+
+    // Another seed's state is not used
+    wallShearFluctuation other(coupling("frictionVelocity 0.0124; seed 4;"), nu);
+    EXPECT_FALSE(other.readState(state));
+    EXPECT_NE(other.fluctuation(N, dt), values[0]);
 }
 
 

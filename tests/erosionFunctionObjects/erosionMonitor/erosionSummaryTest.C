@@ -17,8 +17,10 @@ Description
     interpolation reproduces it, so t_e = h_p/speed exactly away from the
     kink at the release), a channel that never erodes, deposition raising
     a channel (paper Fig. 3c), uneven sample times (resampled), a given
-    initial height, a channel eroded before the first sample, noise, and
-    too short a series.
+    initial height, a channel eroded before the first sample, noise, too
+    short a series, and the reference of the 1 mm drop: the unfiltered
+    surface before the release, not lifted by the grains raised right
+    after it (issue 16).
 
     Filter: cutoff 10 Hz, sigma_t = 13 ms; the crossing of the ramps is at
     least 0.5 s (38 sigma_t) from the kink, where the filter's effect is
@@ -156,14 +158,13 @@ TEST(erosionSummary, descentRateOverAllChannels)
     );
     EXPECT_NEAR(given.descentRate(), 1500, 1500*1e-9);
 
-    // From the filtered height at the release: the filter's mirrored
-    // extension bends a ramp at the series' start by about sigma_t times
-    // its speed, 13 ms x 0.25 mm/s = 3 um of Ch2's 0.5 mm (0.7 %): 1 %
+    // No initial height given: the reference is the (flat) surface before
+    // the release, 1e-3 exactly: the same drops (1e-9)
     const erosionSummary filtered
     (
         s.t, s.h, scalarList(), release, cutoff, hp, names
     );
-    EXPECT_NEAR(filtered.descentRate(), 1500, 1500*0.01);
+    EXPECT_NEAR(filtered.descentRate(), 1500, 1500*1e-9);
 
     // Ch2 at 0.45 mm/s: 0.9 mm in 2 s, still short of h_p: 1620 mm/h, and
     // (3600 + 1620 + 0)/3 = 1740 mm/h
@@ -351,16 +352,22 @@ TEST(erosionSummary, noisyRamp)
         // From t = 0: 1 s frozen + 1 s of ramp
         EXPECT_NEAR(sum.erosionTime(0), 2, tol) << "seed " << seed;
 
-        // No initial height given: the filtered first sample, whose noise
-        // (the mirrored extension doubles the weight of the first half
-        // kernel: sigma_f*sqrt(2)) adds to the crossing's: 4 sigma of both
+        // No initial height given, erosion from the release: the
+        // reference is the mean of the 1001 unfiltered samples before it,
+        // whose noise, noise/sqrt(1001) = 1.6 um (1.6 ms at 1 mm/s), adds
+        // to the crossing's: 4 sigma of both
         const erosionSummary sumF
         (
-            s.t, s.h, scalarList(), 0, cutoff, hp, names
+            s.t, s.h, scalarList(), release, cutoff, hp, names
         );
         ASSERT_TRUE(sumF.eroded(0));
-        EXPECT_NEAR(sumF.erosionTime(0), 2, tol*std::sqrt(3.0))
-            << "seed " << seed;
+        EXPECT_EQ(sumF.nReferenceSamples(), 1001);
+        EXPECT_NEAR
+        (
+            sumF.erosionTime(0),
+            1,
+            std::sqrt(sqr(tol) + sqr(4*noise/std::sqrt(1001.0)/1e-3))
+        )   << "seed " << seed;
     }
 }
 
@@ -374,6 +381,114 @@ TEST(erosionSummary, tooFewSamples)
     );
     EXPECT_FALSE(sum.valid());
     EXPECT_LT(sum.nSamples(), 2);
+}
+
+
+// The reference of the 1 mm drop (issue 16; PROTOCOL.md Sec. 5): a series
+// as the EFA tutorial's, sampled every CFD step dt = 0.5 ms, the grains
+// frozen until the release at 0.02 s (flat at h0), then the grains lifted
+// over the windows right after the release (the surface 1 mm higher for
+// 20 samples, 10 ms, as CC4 at 0.47 m/s: 1.3 -> 2.3 mm), then
+//  - Ch1: back to h0 and a slow descent of 0.9 mm over 0.5 s, then still:
+//    never 1 mm below the surface before the release: not eroded;
+//  - Ch2: back to h0 and a descent at 2 mm/s to 1.5 mm below h0: 1 mm
+//    below h0 at t = 0.03 + 0.5 s, i.e. t_e = 0.51 s after the release;
+//  - Ch3: flat (no lift): not eroded.
+// The reference is the unfiltered height before the release; a reference
+// taken from the filtered signal at the release (the old reading: the
+// centred filter mixes in the lifted samples, about +0.56 mm here) counts
+// Ch1 as eroded and puts Ch2's crossing at about 0.23 s. Tolerance of
+// t_e: one sample interval (the crossing is picked between two samples;
+// the filter leaves the straight descent unchanged 38 sigma_t from the
+// lift and 19 sigma_t from the kink at its bottom).
+TEST(erosionSummary, liftAfterTheReleaseIsNotErosion)
+{
+    const scalar dt = 5e-4;
+    const scalar t0 = 0.02;         // release (frozenUntil of the tutorial)
+    const scalar tLift = 0.03;      // end of the lift
+    const scalar h0 = 1.3e-3;
+    const label n = label(std::round(1.02/dt)) + 1;
+
+    scalarList t(n);
+    List<scalarList> h(3, scalarList(n));
+    forAll(t, j)
+    {
+        t[j] = j*dt;
+        const bool lifted = t[j] > t0 + 0.1*dt && t[j] <= tLift + 0.1*dt;
+        const scalar s = max(t[j] - tLift, scalar(0));
+        h[0][j] = lifted ? h0 + 1e-3 : h0 - min(0.9e-3*s/0.5, 0.9e-3);
+        h[1][j] = lifted ? h0 + 1e-3 : h0 - min(2e-3*s, 1.5e-3);
+        h[2][j] = h0;
+    }
+
+    // The monitor's reading: no initial height given
+    const erosionSummary sum(t, h, scalarList(), t0, cutoff, hp, names);
+    ASSERT_TRUE(sum.valid());
+    EXPECT_FALSE(sum.eroded(0)) << "erosion time " << sum.erosionTime(0);
+    EXPECT_TRUE(sum.eroded(1));
+    EXPECT_NEAR(sum.erosionTime(1), tLift - t0 + 0.5, dt);
+    EXPECT_FALSE(sum.eroded(2));
+    EXPECT_EQ(sum.nEroded(), 1);
+
+    // The drop of the whole run from the surface before the release:
+    // Ch1 0.9 mm, Ch2 1.5 mm, Ch3 0 over 1 s: (0.9 + 1.5 + 0)/3 mm/s =
+    // 2880 mm/h (1e-9: round-off)
+    EXPECT_NEAR(sum.runDescentRate(), 2880, 2880*1e-9);
+}
+
+
+// The reference height itself (the one function of the summary and of
+// stopWhenEroded): the mean of the unfiltered samples at or before the
+// release over referenceTime, the first sample without any
+TEST(erosionSummary, referenceHeightBeforeTheRelease)
+{
+    // 0, 0.1, ..., 1 s: h = t mm (a settling surface), release at 0.5 s
+    scalarList t(11);
+    scalarList h(11);
+    forAll(t, j)
+    {
+        t[j] = 0.1*j;
+        h[j] = 1e-3*t[j];
+    }
+    label n = -1;
+
+    // All samples up to the release: mean of 0 .. 0.5 mm = 0.25 mm
+    EXPECT_NEAR
+    (
+        erosionSummary::referenceHeight(t, h, 0.5, GREAT, n), 0.25e-3, 1e-15
+    );
+    EXPECT_EQ(n, 6);
+
+    // The last 0.2 s: 0.3, 0.4, 0.5 mm, mean 0.4 mm
+    EXPECT_NEAR
+    (
+        erosionSummary::referenceHeight(t, h, 0.5, 0.2, n), 0.4e-3, 1e-15
+    );
+    EXPECT_EQ(n, 3);
+
+    // The sample at the release only
+    EXPECT_NEAR
+    (
+        erosionSummary::referenceHeight(t, h, 0.5, 0, n), 0.5e-3, 1e-15
+    );
+    EXPECT_EQ(n, 1);
+
+    // No sample before: the first (0.3 mm, the series from 0.3 s)
+    const scalarList tLate(SubList<scalar>(t, 8, 3));
+    const scalarList hLate(SubList<scalar>(h, 8, 3));
+    EXPECT_NEAR
+    (
+        erosionSummary::referenceHeight(tLate, hLate, 0.2, GREAT, n),
+        0.3e-3,
+        1e-15
+    );
+    EXPECT_EQ(n, 1);
+
+    // The summary uses it: referenceTime 0.2 s
+    List<scalarList> hs(3, h);
+    const erosionSummary sum(t, hs, scalarList(), 0.5, 0, hp, names, 0.2);
+    EXPECT_NEAR(sum.referenceHeight(0), 0.4e-3, 1e-15);
+    EXPECT_EQ(sum.nReferenceSamples(), 3);
 }
 
 

@@ -26,8 +26,11 @@ Description
     and the Gosman-Ioannides eddies give.
 
     The factor is a function of the CFD time index (one value per CFD step,
-    the same for every grain in the region), so that a restarted run can
-    compute it again from the index alone.
+    the same for every grain in the region). A model with a state (e.g. a
+    random sequence) attached to the Time (New with the registry, as
+    demFluidCoupling selects it) writes that state with the fields at every
+    write time and reads it back at a restart (nearBedForcingState), so
+    that a restarted run continues where the run was written.
 
 SourceFiles
     nearBedForcingModel.C
@@ -47,6 +50,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class objectRegistry;
 
 /*---------------------------------------------------------------------------*\
                     Class nearBedForcingModel Declaration
@@ -95,6 +100,15 @@ public:
             const scalar nu
         );
 
+        //- Select as above and attach the model to the Time (its restart
+        //  state written with the fields, read at a restart)
+        static autoPtr<nearBedForcingModel> New
+        (
+            const dictionary& couplingDict,
+            const scalar nu,
+            const objectRegistry& runTime
+        );
+
 
     //- Destructor
     virtual ~nearBedForcingModel() = default;
@@ -111,6 +125,11 @@ public:
         //- The drag factor f >= 0 of the CFD step of this time index, for
         //  CFD steps of deltaT [s]
         virtual scalar factor(const label timeIndex, const scalar deltaT) = 0;
+
+        //- Attach to the Time: write the restart state with the fields
+        //  (none: nothing to write)
+        virtual void attach(const objectRegistry&)
+        {}
 
         //- Called at a restart from a written time (time index > 0)
         virtual void restart(const scalar time, const label timeIndex) = 0;

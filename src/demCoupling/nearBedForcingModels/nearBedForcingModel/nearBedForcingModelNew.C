@@ -37,4 +37,18 @@ Foam::nearBedForcingModel::New
 }
 
 
+Foam::autoPtr<Foam::nearBedForcingModel>
+Foam::nearBedForcingModel::New
+(
+    const dictionary& couplingDict,
+    const scalar nu,
+    const objectRegistry& runTime
+)
+{
+    autoPtr<nearBedForcingModel> model(New(couplingDict, nu));
+    model->attach(runTime);
+    return model;
+}
+
+
 // ************************************************************************* //

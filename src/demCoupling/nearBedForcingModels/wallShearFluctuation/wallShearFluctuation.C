@@ -15,10 +15,14 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 #include "MinMax.H"
+#include "IOdictionary.H"
+#include "Time.H"
+#include "stringList.H"
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -83,7 +87,10 @@ Foam::wallShearFluctuation::wallShearFluctuation
     engine_(),
     index_(-1),
     deltaT_(0),
-    r_(0)
+    r_(0),
+    nDrawn_(0),
+    runTimePtr_(nullptr),
+    statePtr_()
 {
     const dictionary& coeffs = dict.subDict(typeName + "Coeffs");
 
@@ -181,6 +188,7 @@ Foam::scalar Foam::wallShearFluctuation::fluctuation
     {
         r_ = a*r_ + b*normal();
         ++index_;
+        ++nDrawn_;
     }
     return r_;
 }
@@ -196,16 +204,127 @@ Foam::scalar Foam::wallShearFluctuation::factor
 }
 
 
+void Foam::wallShearFluctuation::attach(const objectRegistry& runTime)
+{
+    runTimePtr_ = &runTime;
+    statePtr_.reset
+    (
+        new nearBedForcingState
+        (
+            typeName,
+            runTime,
+            [this](Ostream& os) { writeState(os); }
+        )
+    );
+}
+
+
 void Foam::wallShearFluctuation::restart
 (
     const scalar time,
     const label timeIndex
 )
 {
+    if (runTimePtr_)
+    {
+        IOobject io
+        (
+            nearBedForcingState::io
+            (
+                typeName,
+                runTimePtr_->time().timeName(),
+                *runTimePtr_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        if (io.typeHeaderOk<IOdictionary>(true))
+        {
+            const IOdictionary dict(io);
+            if (readState(dict))
+            {
+                Info<< typeName << ": restart at t = " << time
+                    << " s (time index " << timeIndex << "): r continued"
+                    << " from the state " << dict.objectPath()
+                    << " (time index " << index_ << ", r " << r_ << ")"
+                    << endl;
+                return;
+            }
+        }
+    }
+
     Info<< typeName << ": restart at t = " << time << " s (time index "
-        << timeIndex << "): no state written; r is replayed from its seed"
-        << " to this time index, the values of the uninterrupted run (with"
-        << " the same CFD step)" << endl;
+        << timeIndex << "): no state of this seed written at this time;"
+        << " r is replayed from its seed to this time index, the values of"
+        << " the uninterrupted run (with the same CFD step)" << endl;
+}
+
+
+void Foam::wallShearFluctuation::writeState(Ostream& os) const
+{
+    os.writeEntry("seed", seed_);
+    os.writeEntry("timeIndex", index_);
+    os.writeEntry("deltaT", deltaT_);
+    os.writeEntry("r", r_);
+
+    // The generator's state, its numbers one string each (a string token
+    // holds at most 1024 characters; the state is 313 numbers of up to 20
+    // digits)
+    std::ostringstream oss;
+    oss << engine_;
+    std::istringstream iss(oss.str());
+    DynamicList<string> numbers;
+    std::string n;
+    while (iss >> n)
+    {
+        numbers.append(string(n));
+    }
+    os.writeEntry("engine", stringList(numbers));
+}
+
+
+bool Foam::wallShearFluctuation::readState(const dictionary& dict)
+{
+    const label seed = dict.get<label>("seed");
+    const label index = dict.get<label>("timeIndex");
+    if (seed != seed_)
+    {
+        WarningInFunction
+            << typeName << ": the state " << dict.name() << " is of seed "
+            << seed << ", the model's is " << seed_ << ": not used"
+            << endl;
+        return false;
+    }
+    if (index < 0)
+    {
+        // nothing drawn when it was written: the sequence starts anew
+        return false;
+    }
+
+    const stringList numbers(dict.get<stringList>("engine"));
+    std::string text;
+    for (const string& n : numbers)
+    {
+        text += n + ' ';
+    }
+    std::istringstream iss(text);
+    std::mt19937_64 engine;
+    iss >> engine;
+    if (iss.fail())
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'engine' of " << dict.name() << ": "
+            << numbers.size() << " numbers are not the state of a"
+            << " std::mt19937_64" << exit(FatalIOError);
+    }
+
+    engine_ = engine;
+    index_ = index;
+    deltaT_ =
+        dict.getCheck<scalar>("deltaT", scalarMinMax(VSMALL, GREAT));
+    r_ = dict.get<scalar>("r");
+    return true;
 }
 
 

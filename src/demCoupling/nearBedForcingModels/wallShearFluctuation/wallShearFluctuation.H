@@ -70,11 +70,17 @@ Description
     The random numbers: a Mersenne twister (std::mt19937_64) seeded with
     'seed', two per step, normal variates by Box-Muller (the cosine branch
     only, so that every step uses the same two numbers: the value of step n
-    is a function of (seed, n, deltaT) alone). Restart: no state is written;
-    the process is replayed from its seed to the time index of the restart
-    (microseconds per step), so that a restarted run has the values of the
-    uninterrupted one (the log says so); with another deltaT the replay
-    gives another realisation.
+    is a function of (seed, n, deltaT) alone). Restart: attached to the Time
+    (as demFluidCoupling selects it), the model writes its state with the
+    fields at every write time, \<time\>/uniform/nearBedForcing/
+    wallShearFluctuation (nearBedForcingState: the time index, the step,
+    r at 17 digits, the seed and the generator's state as its 313 numbers),
+    and at a restart from that time reads it and continues from there: the
+    values of the uninterrupted run, bit for bit, without drawing the
+    sequence again. Without the state (a time written by an older version,
+    another seed or step) the process is replayed from its seed to the time
+    index of the restart (O(time index), microseconds per step; the log says
+    which); with another deltaT the replay gives another realisation.
 
 Usage
     \verbatim
@@ -113,6 +119,7 @@ SourceFiles
 
 #include "nearBedForcingModel.H"
 #include "boundBox.H"
+#include "nearBedForcingState.H"
 
 #include <random>
 
@@ -154,6 +161,16 @@ class wallShearFluctuation
 
         //- r at index_
         scalar r_;
+
+        //- Steps of the process drawn since the construction (the cost of
+        //  positioning the sequence: a replay draws every step from 0)
+        label nDrawn_;
+
+        //- The Time the state is written with (none: not attached)
+        const objectRegistry* runTimePtr_;
+
+        //- The restart state, written with the fields
+        autoPtr<nearBedForcingState> statePtr_;
 
 
     // Private Member Functions
@@ -198,8 +215,28 @@ public:
         //- max(0, 1 + r)
         virtual scalar factor(const label timeIndex, const scalar deltaT);
 
-        //- Say in the log how the restart continues the sequence
+        //- Attach to the Time: the state written with the fields
+        virtual void attach(const objectRegistry& runTime);
+
+        //- Continue the sequence from the state written at this time, or
+        //  replay it from the seed (no state); the log says which
         virtual void restart(const scalar time, const label timeIndex);
+
+        //- Write the state (seed, time index, step, r, the generator) as
+        //  dictionary entries, at the stream's precision (17 digits for
+        //  an exact restart: nearBedForcingState sets it)
+        void writeState(Ostream& os) const;
+
+        //- Continue from a state written by writeState; false (and the
+        //  sequence unchanged) if it is of another seed, or has nothing
+        //  drawn
+        bool readState(const dictionary& dict);
+
+        //- Steps of the process drawn since the construction
+        label nDrawn() const
+        {
+            return nDrawn_;
+        }
 
         //- The integral time scale T [s]
         scalar timeScale() const
