@@ -13,7 +13,7 @@ Note
     Over 500 lines: the member functions of one class (read, sample,
     summarise, the restart state). Its other jobs are already classes of
     their own (specimenSurface: the sampling surface, erosionSummary: the
-    summary and curve point, erosionMonitorState: the restart record); a
+    summary and curve point, uniformState: the restart record); a
     further split would only scatter erosionMonitor's members over files.
 
 \*---------------------------------------------------------------------------*/
@@ -413,9 +413,9 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     {
         WarningInFunction
             << type() << " " << this->name() << ": no state "
-            << erosionMonitorState::io
+            << uniformState::io
                (
-                   this->name(), time_.timeName(), time_, IOobject::NO_READ,
+                   typeName, this->name(), time_.timeName(), time_, IOobject::NO_READ,
                    IOobject::NO_WRITE, false
                ).objectPath()
             << " at this restart: the initial heights, the specimen and"
@@ -426,8 +426,9 @@ Foam::functionObjects::erosionMonitor::erosionMonitor
     // Written with the fields at every write time from now on
     statePtr_.reset
     (
-        new erosionMonitorState
+        new uniformState
         (
+            typeName,
             this->name(),
             time_,
             [this](Ostream& os) { writeState(os); }
@@ -878,8 +879,9 @@ bool Foam::functionObjects::erosionMonitor::readState()
 {
     IOobject io
     (
-        erosionMonitorState::io
+        uniformState::io
         (
+            typeName,
             name(),
             time_.timeName(),
             time_,

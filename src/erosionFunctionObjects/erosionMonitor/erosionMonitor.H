@@ -91,7 +91,7 @@ Description
     Restart: everything the summary needs (initial heights, start of
     erosion, specimen grains and their mass, the height and stress series,
     the stopWhenEroded clock) is written at every write time with the
-    fields, \<time\>/uniform/erosionMonitor/\<name\> (erosionMonitorState,
+    fields, \<time\>/uniform/erosionMonitor/\<name\> (uniformState,
     17 digits), and read when the run starts from that time: a run killed
     after a write and restarted (startFrom latestTime) continues the series
     and gives the uninterrupted run's summary and curve point. The state is
@@ -191,7 +191,7 @@ Usage
     more (paper Fig. 3: seconds) to a few ms.
 
 See also
-    Foam::erosionMonitorState
+    Foam::uniformState
     Foam::specimenSurface
     Foam::erosionSummary
     Foam::erosionSignalAnalysis
@@ -210,7 +210,7 @@ SourceFiles
 #include "specimenSurface.H"
 #include "DynamicList.H"
 #include "Map.H"
-#include "erosionMonitorState.H"
+#include "uniformState.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -325,7 +325,7 @@ class erosionMonitor
             bool restarted_;
 
             //- The state written with the fields at every write time
-            autoPtr<erosionMonitorState> statePtr_;
+            autoPtr<uniformState> statePtr_;
 
 
     // Private Member Functions
@@ -412,7 +412,7 @@ public:
         virtual bool end();
 
         //- Write the restart state as dictionary entries (at the stream's
-        //  precision: erosionMonitorState sets 17 digits)
+        //  precision: uniformState sets 17 digits)
         void writeState(Ostream& os) const;
 };
 

@@ -257,7 +257,7 @@ TEST(wallShearFluctuation, restartReplaysTheSequence)
 }
 
 
-// Restart from the written state (nearBedForcingState, what a restarted
+// Restart from the written state (uniformState, what a restarted
 // run reads from <time>/uniform/nearBedForcing): after the 100,040 steps
 // of a capped sweep run (50.02 s of 0.5 ms) the state is written at 17
 // digits and read into a new model, which continues with the values of the

@@ -29,7 +29,7 @@ Description
     the same for every grain in the region). A model with a state (e.g. a
     random sequence) attached to the Time (New with the registry, as
     demFluidCoupling selects it) writes that state with the fields at every
-    write time and reads it back at a restart (nearBedForcingState), so
+    write time and reads it back at a restart (uniformState), so
     that a restarted run continues where the run was written.
 
 SourceFiles

@@ -209,8 +209,9 @@ void Foam::wallShearFluctuation::attach(const objectRegistry& runTime)
     runTimePtr_ = &runTime;
     statePtr_.reset
     (
-        new nearBedForcingState
+        new uniformState
         (
+            "nearBedForcing",
             typeName,
             runTime,
             [this](Ostream& os) { writeState(os); }
@@ -229,8 +230,9 @@ void Foam::wallShearFluctuation::restart
     {
         IOobject io
         (
-            nearBedForcingState::io
+            uniformState::io
             (
+                "nearBedForcing",
                 typeName,
                 runTimePtr_->time().timeName(),
                 *runTimePtr_,

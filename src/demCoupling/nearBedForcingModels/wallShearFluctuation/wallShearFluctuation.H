@@ -73,7 +73,7 @@ Description
     is a function of (seed, n, deltaT) alone). Restart: attached to the Time
     (as demFluidCoupling selects it), the model writes its state with the
     fields at every write time, \<time\>/uniform/nearBedForcing/
-    wallShearFluctuation (nearBedForcingState: the time index, the step,
+    wallShearFluctuation (uniformState: the time index, the step,
     r at 17 digits, the seed and the generator's state as its 313 numbers),
     and at a restart from that time reads it and continues from there: the
     values of the uninterrupted run, bit for bit, without drawing the
@@ -119,7 +119,7 @@ SourceFiles
 
 #include "nearBedForcingModel.H"
 #include "boundBox.H"
-#include "nearBedForcingState.H"
+#include "uniformState.H"
 
 #include <random>
 
@@ -170,7 +170,7 @@ class wallShearFluctuation
         const objectRegistry* runTimePtr_;
 
         //- The restart state, written with the fields
-        autoPtr<nearBedForcingState> statePtr_;
+        autoPtr<uniformState> statePtr_;
 
 
     // Private Member Functions
@@ -224,7 +224,7 @@ public:
 
         //- Write the state (seed, time index, step, r, the generator) as
         //  dictionary entries, at the stream's precision (17 digits for
-        //  an exact restart: nearBedForcingState sets it)
+        //  an exact restart: uniformState sets it)
         void writeState(Ostream& os) const;
 
         //- Continue from a state written by writeState; false (and the

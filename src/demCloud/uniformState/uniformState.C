@@ -11,14 +11,15 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "erosionMonitorState.H"
+#include "uniformState.H"
 #include "IOdictionary.H"
 #include "Time.H"
 
 // * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
 
-Foam::IOobject Foam::erosionMonitorState::io
+Foam::IOobject Foam::uniformState::io
 (
+    const word& group,
     const word& name,
     const fileName& instance,
     const objectRegistry& runTime,
@@ -31,7 +32,7 @@ Foam::IOobject Foam::erosionMonitorState::io
     (
         name,
         instance,
-        "uniform"/word("erosionMonitor"),
+        "uniform"/group,
         runTime,
         r,
         w,
@@ -42,8 +43,9 @@ Foam::IOobject Foam::erosionMonitorState::io
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::erosionMonitorState::erosionMonitorState
+Foam::uniformState::uniformState
 (
+    const word& group,
     const word& name,
     const objectRegistry& runTime,
     const std::function<void(Ostream&)>& writer
@@ -53,6 +55,7 @@ Foam::erosionMonitorState::erosionMonitorState
     (
         io
         (
+            group,
             name,
             runTime.time().timeName(),
             runTime,
@@ -67,13 +70,13 @@ Foam::erosionMonitorState::erosionMonitorState
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-const Foam::word& Foam::erosionMonitorState::type() const
+const Foam::word& Foam::uniformState::type() const
 {
     return IOdictionary::typeName;
 }
 
 
-bool Foam::erosionMonitorState::writeData(Ostream& os) const
+bool Foam::uniformState::writeData(Ostream& os) const
 {
     // Full precision whatever writePrecision is: this is state, not output
     // (17 significant digits round-trip an IEEE 754 double). Written

@@ -10,39 +10,34 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Class
-    Foam::erosionMonitorState
+    Foam::uniformState
 
 Group
-    grpErosionFunctionObjects
+    grpDemCloud
 
 Description
-    The restart state of an erosionMonitor function object, a dictionary
-    \<time\>/uniform/erosionMonitor/\<name\> written with the fields at every
-    write time (registered on the Time, AUTO_WRITE: Time::write() writes it
-    beside the fields and the cloud, before the function objects execute,
-    so that a run killed at any moment after a write finds it complete with
-    the fields it belongs to), and read at a restart from that time.
+    A restart record written with the fields: the dictionary
+    \<time\>/uniform/\<group\>/\<name\>, registered on the Time with
+    AUTO_WRITE, so that Time::write() writes it beside the fields and the
+    cloud at every write time (before the function objects execute: a run
+    killed at any moment after a write finds it complete with the fields it
+    belongs to), and read back at a restart from that time.
 
-    It holds what the monitor has gathered since the start of the run: the
-    initial heights, the start of erosion, the specimen grains (origId and
-    mass) and their total mass, the height series of every channel, the
-    applied shear stress samples and the stopWhenEroded clock; the erosion
-    times and the summary are computed from these at the end, so a
-    restarted run gives the uninterrupted run's summary. Written at
+    The content is its owner's, given as a writer function: the erosion
+    monitor's gathered series (group erosionMonitor, erosionMonitor::
+    writeState/readState), a near-bed forcing model's random sequence
+    (group nearBedForcing, wallShearFluctuation::writeState/readState).
+    This class ties it to the Time's write, the place and the precision:
     17 significant digits in ASCII (IEEE 754 doubles round-trip exactly),
-    as binary lists with writeFormat binary.
-
-    The content is the monitor's (erosionMonitor::writeState, readState),
-    given as a writer function; this class ties it to the Time's write,
-    the place and the precision.
+    whatever writePrecision is.
 
 SourceFiles
-    erosionMonitorState.C
+    uniformState.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef erosionMonitorState_H
-#define erosionMonitorState_H
+#ifndef uniformState_H
+#define uniformState_H
 
 #include "regIOobject.H"
 
@@ -54,10 +49,10 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                     Class erosionMonitorState Declaration
+                     Class uniformState Declaration
 \*---------------------------------------------------------------------------*/
 
-class erosionMonitorState
+class uniformState
 :
     public regIOobject
 {
@@ -70,20 +65,21 @@ class erosionMonitorState
     // Private Member Functions
 
         //- No copy construct
-        erosionMonitorState(const erosionMonitorState&) = delete;
+        uniformState(const uniformState&) = delete;
 
         //- No copy assignment
-        void operator=(const erosionMonitorState&) = delete;
+        void operator=(const uniformState&) = delete;
 
 
 public:
 
     // Static Member Functions
 
-        //- The IOobject of the state of the monitor 'name' at 'instance'
-        //  (registered on runTime if register)
+        //- The IOobject of the record 'name' of 'group' at 'instance'
+        //  (registered on runTime if registerObject)
         static IOobject io
         (
+            const word& group,
             const word& name,
             const fileName& instance,
             const objectRegistry& runTime,
@@ -95,10 +91,11 @@ public:
 
     // Constructors
 
-        //- Construct for the monitor 'name', registered on runTime,
+        //- Construct the record 'name' of 'group', registered on runTime,
         //  written at every write time by writer
-        erosionMonitorState
+        uniformState
         (
+            const word& group,
             const word& name,
             const objectRegistry& runTime,
             const std::function<void(Ostream&)>& writer
@@ -106,7 +103,7 @@ public:
 
 
     //- Destructor
-    virtual ~erosionMonitorState() = default;
+    virtual ~uniformState() = default;
 
 
     // Member Functions
@@ -115,7 +112,7 @@ public:
         //  (foamDictionary and IOdictionary read it)
         virtual const word& type() const;
 
-        //- Write the monitor's state (17 digits)
+        //- Write the owner's state (17 digits)
         virtual bool writeData(Ostream& os) const;
 };
 

@@ -10,16 +10,16 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Description
-    erosionMonitorState, the restart state of the erosion monitor: written
-    by the Time's write (AUTO_WRITE) into <time>/uniform/erosionMonitor/
-    <name> as a plain dictionary, at every write time into that time's
+    uniformState, the restart record of the erosion monitor and of the
+    near-bed forcing: written by the Time's write (AUTO_WRITE) into
+    <time>/uniform/<group>/<name> as a plain dictionary, at every write time into that time's
     folder, and read back bit for bit whatever the case's writePrecision
     (IEEE 754: 17 significant digits round-trip a double, so the expected
     values are the written ones exactly, not to a tolerance).
 
 \*---------------------------------------------------------------------------*/
 
-#include "erosionMonitorState.H"
+#include "uniformState.H"
 #include "IOdictionary.H"
 #include "Time.H"
 #include "OSspecific.H"
@@ -40,7 +40,7 @@ namespace
 //- A Time in a clean scratch case
 autoPtr<Time> scratchTime(const word& caseName)
 {
-    const fileName root(cwd()/"erosionMonitorStateUnit");
+    const fileName root(cwd()/"uniformStateUnit");
     if (isDir(root/caseName))
     {
         rmDir(root/caseName);
@@ -70,7 +70,7 @@ scalarList awkward(const scalar shift)
 } // End anonymous namespace
 
 
-TEST(erosionMonitorState, roundTripAtEveryWriteTime)
+TEST(uniformState, roundTripAtEveryWriteTime)
 {
     autoPtr<Time> runTimePtr(scratchTime("roundTrip"));
     Time& runTime = *runTimePtr;
@@ -81,8 +81,9 @@ TEST(erosionMonitorState, roundTripAtEveryWriteTime)
 
     scalar shift = 0;
     label count = 7;
-    const erosionMonitorState state
+    const uniformState state
     (
+        "erosionMonitor",
         "erosionMonitor1",
         runTime,
         [&](Ostream& os)
@@ -103,9 +104,9 @@ TEST(erosionMonitorState, roundTripAtEveryWriteTime)
 
         IOobject io
         (
-            erosionMonitorState::io
+            uniformState::io
             (
-                "erosionMonitor1", runTime.timeName(), runTime,
+                "erosionMonitor", "erosionMonitor1", runTime.timeName(), runTime,
                 IOobject::MUST_READ, IOobject::NO_WRITE, false
             )
         );
@@ -136,13 +137,13 @@ TEST(erosionMonitorState, roundTripAtEveryWriteTime)
 
 
 // Not written between write times (only Time::write at a write time)
-TEST(erosionMonitorState, onlyAtWriteTimes)
+TEST(uniformState, onlyAtWriteTimes)
 {
     autoPtr<Time> runTimePtr(scratchTime("onlyAtWriteTimes"));
     Time& runTime = *runTimePtr;
-    const erosionMonitorState state
+    const uniformState state
     (
-        "m", runTime, [](Ostream& os) { os.writeEntry("x", 1.0); }
+        "erosionMonitor", "m", runTime, [](Ostream& os) { os.writeEntry("x", 1.0); }
     );
     runTime.setTime(0.01, 1);
     runTime.write();
