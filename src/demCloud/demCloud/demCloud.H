@@ -525,6 +525,9 @@ public:
             //- Is the cloud decomposed (decomposition decomposed)?
             bool decomposed() const { return decomp_.valid(); }
 
+            //- The decomposition (a decomposed cloud only)
+            const demDecomposition& decomposition() const { return *decomp_; }
+
             const UList<vector>& position() const { return x_; }
             const UList<vector>& velocity() const { return v_; }
             const UList<vector>& omega() const { return omega_; }

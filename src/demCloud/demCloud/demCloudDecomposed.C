@@ -160,6 +160,38 @@ void Foam::demCloud::redistribute(const bool initial)
     DynamicList<wallEntry> oldWalls;
     neighbours_.keyedLists(id_, oldPairs, oldWalls);
 
+    // The coupling arrays of the owned grains (fluid velocity, drag
+    // coefficient, fluid force, impulse so far: 10 scalars), keyed by the
+    // ids: they travel with the migrants, and the halo gets them too
+    const label nRow = 10;
+    Map<label> rowOfId(2*nOwn + 1);
+    DynamicList<scalar> rows;
+    const bool coupled = (fluidVelocity_.size() >= nOwn && nOwn > 0);
+    auto appendRow = [&](const label i)
+    {
+        for (direction c = 0; c < 3; ++c)
+        {
+            rows.append(fluidVelocity_[i][c]);
+        }
+        rows.append(fluidDragCoeff_[i]);
+        for (direction c = 0; c < 3; ++c)
+        {
+            rows.append(fluidForce_[i][c]);
+        }
+        for (direction c = 0; c < 3; ++c)
+        {
+            rows.append(fluidImpulse_[i][c]);
+        }
+    };
+    if (!initial && coupled)
+    {
+        for (label i = 0; i < nOwn; ++i)
+        {
+            rowOfId.insert(id_[i], rows.size()/nRow);
+            appendRow(i);
+        }
+    }
+
     // The owners now
     boolList keep(size(), false);
     labelList dest(nOwn);
@@ -270,6 +302,19 @@ void Foam::demCloud::redistribute(const bool initial)
                 packGrains(os, sel[q]);
                 writeRaw(os, selPairs[q]);
                 writeRaw(os, selWalls[q]);
+                List<scalar> selRows(coupled ? nRow*sel[q].size() : 0);
+                if (coupled)
+                {
+                    forAll(sel[q], l)
+                    {
+                        const label r = rowOfId[id_[sel[q][l]]];
+                        for (label c = 0; c < nRow; ++c)
+                        {
+                            selRows[nRow*l + c] = rows[nRow*r + c];
+                        }
+                    }
+                }
+                writeRaw(os, selRows);
             }
         }
         labelList recvSizes;
@@ -282,9 +327,23 @@ void Foam::demCloud::redistribute(const bool initial)
             if (q != me && recvSizes[q] > 0)
             {
                 UIPstream is(q, pBufs);
-                unpackGrains(is);
+                const label n0 = size();
+                const label nNew = unpackGrains(is);
                 appendRaw(is, oldPairs);
                 appendRaw(is, oldWalls);
+                DynamicList<scalar> inRows;
+                appendRaw(is, inRows);
+                if (inRows.size() == nRow*nNew)
+                {
+                    for (label l = 0; l < nNew; ++l)
+                    {
+                        rowOfId.set(id_[n0 + l], rows.size()/nRow);
+                        for (label c = 0; c < nRow; ++c)
+                        {
+                            rows.append(inRows[nRow*l + c]);
+                        }
+                    }
+                }
             }
         }
     }
@@ -330,7 +389,9 @@ void Foam::demCloud::redistribute(const bool initial)
     }
     decomp_->setHalo(sendIdx, recvCounts);
 
-    // The coupling arrays of the new storage (DEM only: zero)
+    // The coupling arrays of the new storage: the owned grains' by their
+    // ids (zero at the first build or without coupling), then the
+    // ghosts' from their owners
     fluidVelocity_.setSize(size(), Zero);
     fluidVelocity_ = Zero;
     fluidDragCoeff_.setSize(size(), 0);
@@ -339,6 +400,30 @@ void Foam::demCloud::redistribute(const bool initial)
     fluidForce_ = Zero;
     fluidImpulse_.setSize(size(), Zero);
     fluidImpulse_ = Zero;
+    if (!initial && returnReduce(coupled, orOp<bool>()))
+    {
+        List<scalar> all(nRow*size(), Zero);
+        for (label i = 0; i < nOwned_; ++i)
+        {
+            const auto iter = rowOfId.cfind(id_[i]);
+            if (iter.found())
+            {
+                for (label c = 0; c < nRow; ++c)
+                {
+                    all[nRow*i + c] = rows[nRow*(*iter) + c];
+                }
+            }
+        }
+        decomp_->forwardRows(nOwned_, nRow, all);
+        forAll(fluidVelocity_, i)
+        {
+            const scalar* r = &all[nRow*i];
+            fluidVelocity_[i] = vector(r[0], r[1], r[2]);
+            fluidDragCoeff_[i] = r[3];
+            fluidForce_[i] = vector(r[4], r[5], r[6]);
+            fluidImpulse_[i] = vector(r[7], r[8], r[9]);
+        }
+    }
 
     // The lists, the histories carried over by the ids
     neighbourList::sortKeyed(oldPairs, oldWalls);

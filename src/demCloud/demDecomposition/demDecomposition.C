@@ -12,6 +12,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demDecomposition.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+#include "SubList.H"
 #include "polyMesh.H"
 #include "Pstream.H"
 #include "UIPstream.H"
@@ -342,6 +346,94 @@ void Foam::demDecomposition::report(Ostream& os) const
         << haloWidth_ << " m; processor " << Pstream::myProcNo() << ": ["
         << lower_[Pstream::myProcNo()] << ", "
         << upper_[Pstream::myProcNo()] << "), neighbours " << neighbours_;
+}
+
+
+void Foam::demDecomposition::forwardRows
+(
+    const label nOwned,
+    const label w,
+    UList<scalar>& rows
+) const
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    forAll(neighbours_, k)
+    {
+        const labelList& s = sendIndices_[k];
+        List<scalar> buf(w*s.size());
+        forAll(s, l)
+        {
+            for (label c = 0; c < w; ++c)
+            {
+                buf[w*l + c] = rows[w*s[l] + c];
+            }
+        }
+        UOPstream os(neighbours_[k], pBufs);
+        os << buf;
+    }
+    pBufs.finishedSends();
+    label g = nOwned;
+    forAll(neighbours_, k)
+    {
+        UIPstream is(neighbours_[k], pBufs);
+        List<scalar> buf(is);
+        if (buf.size() != w*recvCounts_[k])
+        {
+            FatalErrorInFunction
+                << "Processor " << Pstream::myProcNo() << ": "
+                << buf.size()/max(w, 1) << " ghost rows from processor "
+                << neighbours_[k] << ", expected " << recvCounts_[k]
+                << abort(FatalError);
+        }
+        forAll(buf, l)
+        {
+            rows[w*g + l] = buf[l];
+        }
+        g += recvCounts_[k];
+    }
+}
+
+
+void Foam::demDecomposition::reverseRows
+(
+    const label nOwned,
+    const label w,
+    const UList<scalar>& rows,
+    List<List<scalar>>& received
+) const
+{
+    received.setSize(neighbours_.size());
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    label g = nOwned;
+    forAll(neighbours_, k)
+    {
+        const SubList<scalar> ghostRows(rows, w*recvCounts_[k], w*g);
+        UOPstream os(neighbours_[k], pBufs);
+        os << ghostRows;
+        g += recvCounts_[k];
+    }
+    pBufs.finishedSends();
+    forAll(neighbours_, k)
+    {
+        UIPstream is(neighbours_[k], pBufs);
+        is >> received[k];
+        if (received[k].size() != w*sendIndices_[k].size())
+        {
+            FatalErrorInFunction
+                << "Processor " << Pstream::myProcNo() << ": "
+                << received[k].size()/max(w, 1) << " rows from processor "
+                << neighbours_[k] << "'s ghosts, expected "
+                << sendIndices_[k].size() << abort(FatalError);
+        }
+    }
 }
 
 

@@ -173,6 +173,30 @@ public:
 
         //- Describe the slabs (log)
         void report(Ostream& os) const;
+
+        //- The owned grains each neighbour holds as ghosts (neighbour order)
+        const List<labelList>& sendIndices() const { return sendIndices_; }
+
+        //- Rows of w scalars per grain (owned then ghosts): the owned
+        //  grains' rows overwrite their ghosts' rows on the neighbours
+        //  (collective; neighbours only)
+        void forwardRows
+        (
+            const label nOwned,
+            const label w,
+            UList<scalar>& rows
+        ) const;
+
+        //- Rows of w scalars per grain: each ghost's row goes back to its
+        //  owner; received[k] holds neighbour k's rows, aligned with
+        //  sendIndices()[k] (collective; neighbours only)
+        void reverseRows
+        (
+            const label nOwned,
+            const label w,
+            const UList<scalar>& rows,
+            List<List<scalar>>& received
+        ) const;
 };
 
 

@@ -114,7 +114,8 @@ void Foam::demFluidCoupling::locateGrains()
     // processor decides alike): the cells, shares and owners found last
     // time hold (the search starts from the cells found then, which hold
     // the points)
-    if (grainsUnchanged())
+    // (decomposed: every processor locates, as the shares are exchanged)
+    if (!cloud_.decomposed() && grainsUnchanged())
     {
         return;
     }
@@ -199,7 +200,40 @@ void Foam::demFluidCoupling::locateGrains()
     }
     // One gather/scatter for both: the owner (minimum) and the share
     // (sum; a label is exact in a scalar)
-    if (Pstream::parRun())
+    if (cloud_.decomposed())
+    {
+        // The ghosts' owner candidates and shares back to the grains'
+        // owners (the processors holding a part of a grain hold the grain:
+        // its sub-points are within d/2 < haloWidth of their slab), then
+        // the owners' result to the ghosts
+        const demDecomposition& dc = cloud_.decomposition();
+        const label nOwn = cloud_.nOwned();
+        List<scalar> rows(2*n);
+        for (label i = 0; i < n; ++i)
+        {
+            rows[2*i] = owner_[i];
+            rows[2*i + 1] = shareInMesh_[i];
+        }
+        List<List<scalar>> received;
+        dc.reverseRows(nOwn, 2, rows, received);
+        forAll(received, k)
+        {
+            const labelList& s = dc.sendIndices()[k];
+            forAll(s, l)
+            {
+                const label i = s[l];
+                rows[2*i] = min(rows[2*i], received[k][2*l]);
+                rows[2*i + 1] += received[k][2*l + 1];
+            }
+        }
+        dc.forwardRows(nOwn, 2, rows);
+        for (label i = 0; i < n; ++i)
+        {
+            owner_[i] = label(rows[2*i]);
+            shareInMesh_[i] = rows[2*i + 1];
+        }
+    }
+    else if (Pstream::parRun())
     {
         List<FixedList<scalar, 2>> data(n);
         forAll(data, i)
@@ -218,8 +252,132 @@ void Foam::demFluidCoupling::locateGrains()
 }
 
 
+void Foam::demFluidCoupling::exchangeMomentumDecomposed(const bool frozen)
+{
+    // The decomposed cloud: the owners compute each grain's exchanged
+    // impulse over the step (they integrated it, migrants' impulse came
+    // with them), forward it to the ghosts, and every processor deposits
+    // the impulse of the grains (owned or ghost) it shared among its cells
+    // at the start of the step, in the order of the ids (the replicated
+    // cloud's order: the same sums)
+    const label n = cloud_.size();
+    const label nOwn = cloud_.nOwned();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    const UList<label>& origId = cloud_.origId();
+    const demDecomposition& dc = cloud_.decomposition();
+
+    Map<label> startIndex(2*forceOrigId_.size() + 1);
+    forAll(forceOrigId_, k)
+    {
+        startIndex.insert(forceOrigId_[k], k);
+    }
+
+    List<scalar> rows(3*n, Zero);
+    // (has[i] = 1: the owner computed grain i's impulse; forwarded)
+    List<scalar> has(n, Zero);
+    impulseToGrains_ = Zero;
+    label nNotHeld = 0;
+    for (label i = 0; i < nOwn; ++i)
+    {
+        const auto iter = startIndex.cfind(origId[i]);
+        if (!iter.found())
+        {
+            // owned now, not held here at the start of the step: moved
+            // further than the halo allows within one CFD step
+            ++nNotHeld;
+            continue;
+        }
+        const label k = iter();
+        vector exchanged;
+        if (frozen)
+        {
+            exchanged =
+                deltaT
+               *(
+                    dragCoeff_[k]
+                   *(cloud_.fluidVelocity()[i] - cloud_.velocity()[i])
+                  + cloud_.fluidForce()[i] - notExchangedForce_[k]
+                );
+        }
+        else
+        {
+            exchanged = cloud_.fluidImpulse()[i] - deltaT*notExchangedForce_[k];
+        }
+        impulseToGrains_ += exchanged;
+        for (direction c = 0; c < 3; ++c)
+        {
+            rows[3*i + c] = exchanged[c];
+        }
+        has[i] = 1;
+    }
+    reduce(impulseToGrains_, sumOp<vector>());
+    reduce(nNotHeld, sumOp<label>());
+    if (nNotHeld)
+    {
+        FatalIOErrorInFunction(cloud_.dict())
+            << nNotHeld << " grains were owned at the end of a CFD step by a"
+            << " processor that did not hold them at its start (moved"
+            << " further than the halo in one CFD step): set a larger"
+            << " haloWidth in " << cloud_.dict().name() << nl
+            << exit(FatalIOError);
+    }
+    dc.forwardRows(nOwn, 3, rows);
+    dc.forwardRows(nOwn, 1, has);
+
+    vectorField cellImpulse(mesh_.nCells(), Zero);
+    scalarField cellDragCoeff(mesh_.nCells(), Zero);
+    const labelList order(sortedOrder(cloud_.id()));
+    for (const label i : order)
+    {
+        const auto iter = startIndex.cfind(origId[i]);
+        if (!iter.found() || has[i] < 0.5)
+        {
+            continue;       // added during the step, or not its owner's
+        }
+        const label k = iter();
+        if (shareInMesh_[k] <= 0)
+        {
+            continue;
+        }
+        const vector exchanged(rows[3*i], rows[3*i + 1], rows[3*i + 2]);
+        for (label e = shareStart_[k]; e < shareStart_[k + 1]; ++e)
+        {
+            const scalar w = shareFractions_[e]/shareInMesh_[k];
+            cellImpulse[shareCells_[e]] -= w*exchanged;
+            cellDragCoeff[shareCells_[e]] += w*dragCoeff_[k];
+        }
+    }
+    // (a grain held here at the start of the step with shares in these
+    // cells is still held at its end unless removed: it was within d/2 of
+    // this slab, the halo is d_max + skin, and a grain moves ~1e-5 m in a
+    // CFD step of this case; not checked)
+
+    const scalarField& V = mesh_.V();
+    particleDragCoeff_.primitiveFieldRef() = cellDragCoeff/(rho_*V);
+    particleDragCoeff_.correctBoundaryConditions();
+    particleForce_.primitiveFieldRef() =
+        cellImpulse/(rho_*V*deltaT)
+      + particleDragCoeff_.primitiveField()*U_.primitiveField();
+    particleForce_.correctBoundaryConditions();
+    impulseToFluid_ =
+        -gSum
+        (
+            rho_*V*deltaT
+           *(
+                particleForce_.primitiveField()
+              - particleDragCoeff_.primitiveField()*U_.primitiveField()
+            )
+        );
+}
+
+
 void Foam::demFluidCoupling::exchangeMomentum(const bool frozen)
 {
+    if (cloud_.decomposed())
+    {
+        exchangeMomentumDecomposed(frozen);
+        return;
+    }
     const label n = cloud_.size();
     const scalar deltaT = mesh_.time().deltaTValue();
     const UList<label>& origId = cloud_.origId();
@@ -346,7 +504,13 @@ void Foam::demFluidCoupling::updateVoidFraction()
     const UList<scalar>& d = cloud_.diameter();
 
     scalarField solidVolume(mesh_.nCells(), Zero);
-    for (label i = 0; i < n; ++i)
+    // (decomposed: owned grains and ghosts in the order of the ids, the
+    // replicated cloud's order, so that the cells' sums are the same)
+    const labelList order
+    (
+        cloud_.decomposed() ? sortedOrder(cloud_.id()) : identity(n)
+    );
+    for (const label i : order)
     {
         const scalar Vp = constant::mathematical::pi*pow3(d[i])/6;
         for (label k = shareStart_[i]; k < shareStart_[i + 1]; ++k)
@@ -520,13 +684,14 @@ Foam::demFluidCoupling::demFluidCoupling
     // The decomposed cloud is DEM only so far (issue 17, item 4, stage 2
     // not done: the per-grain coupling arrays do not migrate, the exchange
     // assumes every grain on every processor; doc/decomposedDem.md)
-    if (cloud.decomposed())
+    if (cloud.decomposed() && dispersion_->active())
     {
-        FatalIOErrorInFunction(cloud.dict())
-            << "Entry 'decomposition decomposed' in " << cloud.dict().name()
-            << ": the fluid coupling does not support the decomposed cloud"
-            << " yet (DEM-only runs do): use 'decomposition replicated'"
-            << nl << exit(FatalIOError);
+        FatalIOErrorInFunction(dict_)
+            << "Entry 'turbulentDispersion " << dispersion_->type() << "' in "
+            << dict_.name() << ": not supported with 'decomposition"
+            << " decomposed' yet (its random streams are synchronised over"
+            << " the replicated cloud): use 'decomposition replicated' or"
+            << " 'turbulentDispersion none'" << nl << exit(FatalIOError);
     }
 
     // The checks of a coupled start (no grain, grains outside the domain,
@@ -728,7 +893,53 @@ void Foam::demFluidCoupling::updateGrainForces()
     // Every processor runs the same DEM: sum the owners' values (the
     // others are zero, so every processor gets the owner's values
     // exactly), in one gather/scatter
-    if (Pstream::parRun())
+    if (cloud_.decomposed())
+    {
+        // The values of the grains whose centre is in this processor's
+        // cells, ghosts included, to their owners (a sum with zeros:
+        // exact), then to every ghost
+        const demDecomposition& dc = cloud_.decomposition();
+        const label nOwn = cloud_.nOwned();
+        const label w = 10;
+        List<scalar> rows(w*n);
+        for (label i = 0; i < n; ++i)
+        {
+            scalar* e = &rows[w*i];
+            for (direction c = 0; c < 3; ++c)
+            {
+                e[c] = Uf[i][c];
+                e[4 + c] = exchangedForce[i][c];
+                e[7 + c] = notExchanged[i][c];
+            }
+            e[3] = K[i];
+        }
+        List<List<scalar>> received;
+        dc.reverseRows(nOwn, w, rows, received);
+        forAll(received, k)
+        {
+            const labelList& s = dc.sendIndices()[k];
+            forAll(s, l)
+            {
+                for (label c = 0; c < w; ++c)
+                {
+                    rows[w*s[l] + c] += received[k][w*l + c];
+                }
+            }
+        }
+        dc.forwardRows(nOwn, w, rows);
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar* e = &rows[w*i];
+            for (direction c = 0; c < 3; ++c)
+            {
+                Uf[i][c] = e[c];
+                exchangedForce[i][c] = e[4 + c];
+                notExchanged[i][c] = e[7 + c];
+            }
+            K[i] = e[3];
+        }
+    }
+    else if (Pstream::parRun())
     {
         List<grainFluidData> data(n);
         forAll(data, i)

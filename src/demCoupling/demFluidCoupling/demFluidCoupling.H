@@ -250,6 +250,10 @@ class demFluidCoupling
         //- The exchange source from the cloud's impulses
         void exchangeMomentum(const bool frozen);
 
+        //- The exchange of a decomposed cloud (owners' impulses forwarded
+        //  to the ghosts, each processor's cells from its grains)
+        void exchangeMomentumDecomposed(const bool frozen);
+
         //- alpha from the grains' volume
         void updateVoidFraction();
 
