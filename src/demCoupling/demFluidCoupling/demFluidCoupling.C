@@ -215,7 +215,12 @@ void Foam::demFluidCoupling::locateGrains()
             rows[2*i + 1] = shareInMesh_[i];
         }
         List<List<scalar>> received;
-        dc.reverseRows(nOwn, 2, rows, received);
+        // (DebugSwitches demFluidCoupling 2: the reverse exchange skipped,
+        // for tests/cases/decomposedCoupling to show that it matters)
+        if (debug != 2)
+        {
+            dc.reverseRows(nOwn, 2, rows, received);
+        }
         forAll(received, k)
         {
             const labelList& s = dc.sendIndices()[k];
@@ -914,7 +919,10 @@ void Foam::demFluidCoupling::updateGrainForces()
             e[3] = K[i];
         }
         List<List<scalar>> received;
-        dc.reverseRows(nOwn, w, rows, received);
+        if (debug != 2)
+        {
+            dc.reverseRows(nOwn, w, rows, received);
+        }
         forAll(received, k)
         {
             const labelList& s = dc.sendIndices()[k];
