@@ -626,6 +626,7 @@ Foam::demFluidCoupling::demFluidCoupling
     impulseToGrains_(Zero),
     impulseToFluid_(Zero),
     nClipped_(0),
+    nGrains_(0),
     demTime_(0),
     couplingTime_(0),
     demTimeTotal_(0),
@@ -723,6 +724,10 @@ Foam::demFluidCoupling::demFluidCoupling
         << ", near-bed forcing " << nearBedForcing_->type()
         << ", frozen until " << frozenUntil_ << " s" << endl;
 
+    nGrains_ =
+        cloud_.decomposed()
+      ? returnReduce(cloud_.nOwned(), sumOp<label>())
+      : cloud_.size();
     locateGrains();
     updateVoidFraction();
     particleForce_ = dimensionedVector(particleForce_.dimensions(), Zero);
@@ -756,6 +761,12 @@ void Foam::demFluidCoupling::evolve()
     exchangeMomentum(isFrozen);
     locateGrains();
     updateVoidFraction();
+
+    // (the grains over the processors: a decomposed cloud's owned ones)
+    nGrains_ =
+        cloud_.decomposed()
+      ? returnReduce(cloud_.nOwned(), sumOp<label>())
+      : cloud_.size();
 
     couplingTime_ = double(timer.elapsed());
     demTimeTotal_ += demTime_;
@@ -993,7 +1004,7 @@ void Foam::demFluidCoupling::updateGrainForces()
 void Foam::demFluidCoupling::report(Ostream& os, const scalar fluidTime) const
 {
     os  << "DEM: " << (frozen() ? "frozen" : "moving") << ", "
-        << nSubSteps_ << " sub-steps, grains " << cloud_.size()
+        << nSubSteps_ << " sub-steps, grains " << nGrains_
         << ", contacts " << cloud_.nContacts()
         << " (wall " << cloud_.nWallContacts() << ")"
         << ", removed " << cloud_.nRemoved()

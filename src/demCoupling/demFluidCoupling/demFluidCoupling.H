@@ -229,6 +229,9 @@ class demFluidCoupling
         //- Cells clipped at alphaMin in the last step
         label nClipped_;
 
+        //- Grains over the processors (report)
+        label nGrains_;
+
         //- Wall time split [s] of the last step and in total (wall clock)
         scalar demTime_;
         scalar couplingTime_;
