@@ -66,6 +66,14 @@ Description
     owner (see demCloudIO.C). The coupled start checks the cloud
     (demCloud::checkCoupledStart).
 
+    A decomposed cloud ('decomposition decomposed;', doc/decomposedDem.md):
+    each processor locates and evaluates its owned grains and ghosts in its
+    own cells; the ghosts' owner candidates, shares and forces go back to
+    their owners and the owners' results forward to the ghosts
+    (demDecomposition::reverseRows/forwardRows, neighbours only); the
+    momentum of every grain goes to the cells of the processor that holds
+    them; turbulentDispersion is not supported there yet.
+
     Grains outside the CFD mesh (inside the specimen tube below the channel
     bottom, which the mesh does not include) feel no fluid force; the parts
     of grains that lie inside the mesh still displace fluid.
