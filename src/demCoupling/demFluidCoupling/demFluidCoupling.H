@@ -66,6 +66,14 @@ Description
     owner (see demCloudIO.C). The coupled start checks the cloud
     (demCloud::checkCoupledStart).
 
+    A decomposed cloud ('decomposition decomposed;', doc/decomposedDem.md):
+    each processor locates and evaluates its owned grains and ghosts in its
+    own cells; the ghosts' owner candidates, shares and forces go back to
+    their owners and the owners' results forward to the ghosts
+    (demDecomposition::reverseRows/forwardRows, neighbours only); the
+    momentum of every grain goes to the cells of the processor that holds
+    them; turbulentDispersion is not supported there yet.
+
     Grains outside the CFD mesh (inside the specimen tube below the channel
     bottom, which the mesh does not include) feel no fluid force; the parts
     of grains that lie inside the mesh still displace fluid.
@@ -229,6 +237,9 @@ class demFluidCoupling
         //- Cells clipped at alphaMin in the last step
         label nClipped_;
 
+        //- Grains over the processors (report)
+        label nGrains_;
+
         //- Wall time split [s] of the last step and in total (wall clock)
         scalar demTime_;
         scalar couplingTime_;
@@ -249,6 +260,10 @@ class demFluidCoupling
 
         //- The exchange source from the cloud's impulses
         void exchangeMomentum(const bool frozen);
+
+        //- The exchange of a decomposed cloud (owners' impulses forwarded
+        //  to the ghosts, each processor's cells from its grains)
+        void exchangeMomentumDecomposed(const bool frozen);
 
         //- alpha from the grains' volume
         void updateVoidFraction();
