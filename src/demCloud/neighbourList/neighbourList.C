@@ -16,6 +16,7 @@ License
 #include "boundBox.H"
 #include "ListOps.H"
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -318,6 +319,34 @@ void Foam::neighbourList::keyedLists
 }
 
 
+namespace
+{
+
+//- Sort entries by their (grain, partner) key, keeping one entry per key
+//  (the first of equal keys: stable)
+template<class Entry, class Key>
+void sortUniqueByKey(Foam::DynamicList<Entry>& entries, const Key& key)
+{
+    std::stable_sort
+    (
+        entries.begin(),
+        entries.end(),
+        [&key](const Entry& a, const Entry& b) { return key(a) < key(b); }
+    );
+    Foam::label n = 0;
+    forAll(entries, k)
+    {
+        if (n == 0 || key(entries[k]) != key(entries[n - 1]))
+        {
+            entries[n++] = entries[k];
+        }
+    }
+    entries.setSize(n);
+}
+
+} // End anonymous namespace
+
+
 void Foam::neighbourList::sortKeyed
 (
     DynamicList<pairEntry>& pairs,
@@ -326,52 +355,16 @@ void Foam::neighbourList::sortKeyed
 {
     // By key, then one entry per key (copies of a cross pair held by two
     // processors are equal: both computed it from the same grains)
-    std::stable_sort
+    sortUniqueByKey
     (
-        pairs.begin(),
-        pairs.end(),
-        [](const pairEntry& a, const pairEntry& b)
-        {
-            return a.i < b.i || (a.i == b.i && a.j < b.j);
-        }
+        pairs,
+        [](const pairEntry& e) { return std::make_pair(e.i, e.j); }
     );
-    label np = 0;
-    forAll(pairs, k)
-    {
-        if
-        (
-            np == 0
-         || pairs[k].i != pairs[np - 1].i
-         || pairs[k].j != pairs[np - 1].j
-        )
-        {
-            pairs[np++] = pairs[k];
-        }
-    }
-    pairs.setSize(np);
-    std::stable_sort
+    sortUniqueByKey
     (
-        walls.begin(),
-        walls.end(),
-        [](const wallEntry& a, const wallEntry& b)
-        {
-            return a.i < b.i || (a.i == b.i && a.w < b.w);
-        }
+        walls,
+        [](const wallEntry& e) { return std::make_pair(e.i, e.w); }
     );
-    label nw = 0;
-    forAll(walls, k)
-    {
-        if
-        (
-            nw == 0
-         || walls[k].i != walls[nw - 1].i
-         || walls[k].w != walls[nw - 1].w
-        )
-        {
-            walls[nw++] = walls[k];
-        }
-    }
-    walls.setSize(nw);
 }
 
 

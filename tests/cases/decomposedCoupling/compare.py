@@ -3,18 +3,9 @@ and B at the time T (argv[3]): grain positions and velocities by origId
 (processor*/T/lagrangian/demCloud), the fluid's U and p (processor*/T).
 Prints 'nA nB dx dv dU dp' (counts of grains, max abs differences), or
 'mismatch' if the grains' origIds differ."""
-import re, sys, glob
-def entries(path):
-    text = open(path).read()
-    text = text[text.index('}', text.index('FoamFile')) + 1:]
-    text = re.sub(r'//.*', '', text)
-    m = re.search(r'(\d+)\s*([({])', text)
-    n, kind = int(m.group(1)), m.group(2)
-    body = text[m.end():]
-    if kind == '{':
-        return [body[:body.index('}')].strip()]*n
-    vals = re.findall(r'\([^()]*\)|[^\s()]+', body[:body.rindex(')')])
-    return vals[:n]
+import os, re, sys, glob
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+from cloudGrains import entries
 def num(v):
     return [float(c) for c in v.strip('()').split()]
 def internal(path):

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""grains.py DIR...: 'origId x y z' of every grain of the cloud folders DIR
-(<time>/lagrangian/demCloud), one a line."""
+"""cloudGrains.py DIR...: 'origId x y z' of every grain of the cloud folders
+DIR (<time>/lagrangian/demCloud), one a line. The case tests' one reader of
+OpenFOAM lists: entries() is imported by the scripts that compare clouds
+(tests/cases/decomposedCoupling/compare.py)."""
 import re, sys
 def entries(path):
     # an OpenFOAM list: 'N ( ... )' on many lines, 'N(...)' on one line
@@ -15,6 +17,7 @@ def entries(path):
         return [body[:body.index('}')].strip()]*n
     vals = re.findall(r'\([^()]*\)|[^\s()]+', body[:body.rindex(')')])
     return vals[:n]
-for d in sys.argv[1:]:
-    for i, x in zip(entries(d + '/origId'), entries(d + '/demPosition')):
-        print(i, x.strip('()'))
+if __name__ == '__main__':
+    for d in sys.argv[1:]:
+        for i, x in zip(entries(d + '/origId'), entries(d + '/demPosition')):
+            print(i, x.strip('()'))
