@@ -345,34 +345,14 @@ void Foam::demFluidCoupling::exchangeMomentumDecomposed(const bool frozen)
             continue;
         }
         const vector exchanged(rows[3*i], rows[3*i + 1], rows[3*i + 2]);
-        for (label e = shareStart_[k]; e < shareStart_[k + 1]; ++e)
-        {
-            const scalar w = shareFractions_[e]/shareInMesh_[k];
-            cellImpulse[shareCells_[e]] -= w*exchanged;
-            cellDragCoeff[shareCells_[e]] += w*dragCoeff_[k];
-        }
+        depositShares(k, exchanged, cellImpulse, cellDragCoeff);
     }
     // (a grain held here at the start of the step with shares in these
     // cells is still held at its end unless removed: it was within d/2 of
     // this slab, the halo is d_max + skin, and a grain moves ~1e-5 m in a
     // CFD step of this case; not checked)
 
-    const scalarField& V = mesh_.V();
-    particleDragCoeff_.primitiveFieldRef() = cellDragCoeff/(rho_*V);
-    particleDragCoeff_.correctBoundaryConditions();
-    particleForce_.primitiveFieldRef() =
-        cellImpulse/(rho_*V*deltaT)
-      + particleDragCoeff_.primitiveField()*U_.primitiveField();
-    particleForce_.correctBoundaryConditions();
-    impulseToFluid_ =
-        -gSum
-        (
-            rho_*V*deltaT
-           *(
-                particleForce_.primitiveField()
-              - particleDragCoeff_.primitiveField()*U_.primitiveField()
-            )
-        );
+    setParticleSources(cellImpulse, cellDragCoeff, deltaT);
 }
 
 
@@ -434,14 +414,37 @@ void Foam::demFluidCoupling::exchangeMomentum(const bool frozen)
         {
             continue;       // had no fluid force: exchanged is zero
         }
-        for (label e = shareStart_[k]; e < shareStart_[k + 1]; ++e)
-        {
-            const scalar w = shareFractions_[e]/shareInMesh_[k];
-            cellImpulse[shareCells_[e]] -= w*exchanged;
-            cellDragCoeff[shareCells_[e]] += w*dragCoeff_[k];
-        }
+        depositShares(k, exchanged, cellImpulse, cellDragCoeff);
     }
 
+    setParticleSources(cellImpulse, cellDragCoeff, deltaT);
+}
+
+
+void Foam::demFluidCoupling::depositShares
+(
+    const label k,
+    const vector& exchanged,
+    vectorField& cellImpulse,
+    scalarField& cellDragCoeff
+) const
+{
+    for (label e = shareStart_[k]; e < shareStart_[k + 1]; ++e)
+    {
+        const scalar w = shareFractions_[e]/shareInMesh_[k];
+        cellImpulse[shareCells_[e]] -= w*exchanged;
+        cellDragCoeff[shareCells_[e]] += w*dragCoeff_[k];
+    }
+}
+
+
+void Foam::demFluidCoupling::setParticleSources
+(
+    const vectorField& cellImpulse,
+    const scalarField& cellDragCoeff,
+    const scalar deltaT
+)
+{
     const scalarField& V = mesh_.V();
     particleDragCoeff_.primitiveFieldRef() = cellDragCoeff/(rho_*V);
     particleDragCoeff_.correctBoundaryConditions();

@@ -265,6 +265,26 @@ class demFluidCoupling
         //  to the ghosts, each processor's cells from its grains)
         void exchangeMomentumDecomposed(const bool frozen);
 
+        //- Add the impulse exchanged by the grain at start index k and its
+        //  drag coefficient to its cells, by its shares
+        void depositShares
+        (
+            const label k,
+            const vector& exchanged,
+            vectorField& cellImpulse,
+            scalarField& cellDragCoeff
+        ) const;
+
+        //- The fluid's semi-implicit source fields from the impulses and
+        //  drag coefficients gathered in the cells over a step of deltaT,
+        //  and the fluid's side of the balance (impulseToFluid_)
+        void setParticleSources
+        (
+            const vectorField& cellImpulse,
+            const scalarField& cellDragCoeff,
+            const scalar deltaT
+        );
+
         //- alpha from the grains' volume
         void updateVoidFraction();
 
