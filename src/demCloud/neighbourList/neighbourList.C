@@ -9,6 +9,13 @@ License
     This file is part of efaDemFoam, distributed under the terms of the GNU
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
+Description
+    neighbourList's builds (about 600 lines: the serial build, the build of
+    a decomposed cloud's owned grains and ghosts, and the history merge
+    over a rebuild are one linked-cell search and one merge, kept together
+    so that the serial and the decomposed lists stay the same pairs in the
+    same order: tests/demCloud/neighbourList/decomposedBuildTest.C).
+
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourList.H"

@@ -107,6 +107,7 @@ Usage
 
 SourceFiles
     demFluidCoupling.C
+    demFluidCouplingDecomposed.C
 
 \*---------------------------------------------------------------------------*/
 
