@@ -349,6 +349,7 @@ Foam::demCloud::demCloud
     wallConst_(),
     pairConstValid_(false),
     contactBlocks_(dict_.getOrDefault<bool>("contactBlocks", true)),
+    contactSimd_(readContactSimd(dict_)),
     removal_(dict_),
     initialCount_(0),
     nContacts_(0),
@@ -406,7 +407,9 @@ Foam::demCloud::demCloud
     Info<< "demCloud " << name_ << ": " << size() << " grains, "
         << walls_.size() << " wall elements (" << walls_.names().size()
         << " walls), DEM step " << deltaT_ << " s, skin " << skin_ << " m"
-        << ", contactBlocks " << Switch(contactBlocks_) << endl;
+        << ", contactBlocks " << Switch(contactBlocks_) << " (contactSimd "
+        << (contactSimd_ == simdType::avx2 ? "avx2, 4" : "sse2, 2")
+        << " contacts at a time)" << endl;
 
     if (decomposedMode_)
     {

@@ -71,7 +71,8 @@ Usage
     contactModel        hertzMindlin;
     cohesionModel       sjkr;
     rollingResistanceModel none;
-    contactBlocks       true;       // the law two contacts at a time
+    contactBlocks       true;       // the law several contacts at a time
+    contactSimd         auto;       // auto | sse2 | avx2 (same results)
     materials { sand {...} wall {...} }
     walls { ... }                   // see demWalls
     prescribedMotion { ids (0); velocity (0 0 1e-3); }   // optional
@@ -103,7 +104,8 @@ Usage
         decomposition    | replicated (every processor every grain) or decomposed (demDecomposition: DEM only) | no | replicated
         decompositionDirection | axis of the slabs of a decomposed cloud | no | x
         haloWidth        | halo of a decomposed cloud [m]       | no | d_max + skin
-        contactBlocks    | the grain-grain law two contacts at a time (hertzMindlin + history + sjkr, none or cementedBond, no rolling; the same numbers) | no | true
+        contactBlocks    | the grain-grain law several contacts at a time (hertzMindlin + history + sjkr, none or cementedBond, no rolling; the same numbers) | no | true
+        contactSimd      | the blocks' lanes: auto (avx2 where the processor has AVX2, else sse2), sse2 (2 contacts), avx2 (4 contacts); the same doubles | no | auto
     \endtable
 
     Decomposed (demCloudDecomposed.C, demDecomposition): each processor
@@ -151,6 +153,7 @@ SourceFiles
 #include "vectorField.H"
 #include "contactLaw.H"
 #include "contactHistory.H"
+#include "hertzHistoryBlock.H"
 #include "demWalls.H"
 #include "prescribedMotion.H"
 #include "demGrains.H"
@@ -289,9 +292,16 @@ private:
             //- Are pairConst_, wallConst_ those of the lists?
             bool pairConstValid_;
 
-            //- The grain-grain law two contacts at a time where the law
-            //  allows it (hertzHistoryBlock)
+            //- The grain-grain law in blocks where the law allows it
+            //  (hertzHistoryBlockLanes)
             bool contactBlocks_;
+
+            //- The lanes of the blocks: SSE2 (2 contacts) or AVX2 (4)
+            enum class simdType { sse2, avx2 };
+
+            //- contactSimd: auto (avx2 where the processor has it), sse2,
+            //  avx2; the same doubles either way
+            simdType contactSimd_;
 
 
         // Removal
@@ -408,6 +418,41 @@ private:
         //  inlined; the grain-grain law in blocks where contactBlocks)
         template<class Kernel>
         void contactLoops(const Kernel& kernel, const scalar historyDeltaT);
+
+        //- Grain-grain pair k by the composed kernel; nc: contacts counted
+        template<class Kernel>
+        inline void pairContact
+        (
+            const Kernel& kernel,
+            const scalar historyDeltaT,
+            const label k,
+            label& nc
+        );
+
+        //- The grain-grain pairs, the law Width contacts at a time
+        template<int Width, class Kernel>
+        inline void contactBlockLoop
+        (
+            const Kernel& kernel,
+            const scalar historyDeltaT,
+            label& nc
+        );
+
+        #if defined(HERTZHISTORYBLOCK_AVX2)
+        //- contactBlockLoop<4> compiled for AVX2 (called only where the
+        //  processor has it)
+        template<class Kernel>
+        HERTZHISTORYBLOCK_TARGET_AVX2
+        void contactBlocksAvx2
+        (
+            const Kernel& kernel,
+            const scalar historyDeltaT,
+            label& nc
+        );
+        #endif
+
+        //- Read contactSimd (auto, sse2, avx2)
+        static simdType readContactSimd(const dictionary& dict);
 
         //- Remove grains by the removal criteria; log
         void removeParticles();

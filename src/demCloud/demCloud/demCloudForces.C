@@ -42,6 +42,13 @@ Description
 #include "contactForce.H"
 #include "hertzHistoryBlock.H"
 
+// The four-lane block's vectors (32 bytes) pass between inline functions
+// that are all inlined into contactBlocksAvx2 (target "avx2", flatten):
+// GCC's note that such a call's ABI differs without AVX does not apply
+#if defined(__GNUC__) && !defined(__clang__)
+    #pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 // GCC and clang: inline every call of the contact loops' bodies (the
 // kernel's normal, tangential, cohesion and rolling parts), so that the
 // unused parts of contactForce and contactGeometry are not stored
@@ -52,6 +59,44 @@ Description
 #endif
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::demCloud::simdType Foam::demCloud::readContactSimd
+(
+    const dictionary& dict
+)
+{
+    #if defined(HERTZHISTORYBLOCK_AVX2)
+    const bool hasAvx2 = __builtin_cpu_supports("avx2");
+    #else
+    const bool hasAvx2 = false;
+    #endif
+
+    const word s(dict.getOrDefault<word>("contactSimd", "auto"));
+    if (s == "auto")
+    {
+        return hasAvx2 ? simdType::avx2 : simdType::sse2;
+    }
+    if (s == "sse2")
+    {
+        return simdType::sse2;
+    }
+    if (s == "avx2")
+    {
+        if (!hasAvx2)
+        {
+            FatalIOErrorInFunction(dict)
+                << "contactSimd avx2: this processor (or build) has no AVX2;"
+                << " use auto or sse2 (the same results)"
+                << exit(FatalIOError);
+        }
+        return simdType::avx2;
+    }
+    FatalIOErrorInFunction(dict)
+        << "contactSimd " << s << ": expected auto, sse2 or avx2"
+        << exit(FatalIOError);
+    return simdType::sse2;
+}
+
 
 void Foam::demCloud::makePairConstants()
 {
@@ -99,6 +144,287 @@ void Foam::demCloud::makePairConstants()
 
 
 template<class Kernel>
+inline void Foam::demCloud::pairContact
+(
+    const Kernel& kernel,
+    const scalar historyDeltaT,
+    const label k,
+    label& nc
+)
+{
+    const vector* __restrict__ x = x_.cdata();
+    const vector* __restrict__ v = v_.cdata();
+    const vector* __restrict__ w = omega_.cdata();
+    vector* __restrict__ f = f_.data();
+    vector* __restrict__ t = torque_.data();
+
+    const pairConstants& q = pairConst_[k];
+    contactHistory& h = pairs_[k].history;
+    const label i = q.i;
+    const label j = q.j;
+    const vector dx(x[i] - x[j]);
+    const scalar r2 = magSqr(dx);
+    // An intact bond is evaluated across a gap too (parallelBond;
+    // the kernel decides: cohesion().bonded(), separate())
+    const bool bonded = h.bond == contactHistory::bondState::intact;
+    if (!bonded && r2 >= q.halfDSum*q.halfDSum)
+    {
+        h.resetSprings();
+        kernel.cohesion().separate(h);
+        return;
+    }
+
+    const contactGeometry g
+    (
+        contactGeometry::particleParticle
+        (
+            dx, ::sqrt(r2), q.RI, q.RJ, q.RSum, q.Rstar, q.mstar,
+            v[i], v[j], w[i], w[j]
+        )
+    );
+
+    contactForce cf;
+    kernel.evaluate(*q.coeffs, g, historyDeltaT, h, cf);
+
+    f[i] += cf.force;
+    f[j] -= cf.force;
+    t[i] += cf.torqueI;
+    t[j] += cf.torqueJ;
+    // A pair is counted on the processor of its lower-id grain i
+    // (decomposed: a pair across a boundary is on both)
+    const label nOwn = nOwned();
+    if (g.overlap > 0 && i < nOwn)
+    {
+        ++nc;
+    }
+    if (bonded && h.bond != contactHistory::bondState::intact && i < nOwn)
+    {
+        ++nBrokenBonds_;
+    }
+}
+
+
+template<int Width, class Kernel>
+inline void Foam::demCloud::contactBlockLoop
+(
+    const Kernel& kernel,
+    const scalar historyDeltaT,
+    label& nc
+)
+{
+    // The law Width contacts at a time (hertzHistoryBlockLanes): per chunk
+    // of pairs the touching ones listed, then evaluated in blocks and
+    // added in the pairs' order (the sums of the plain loop). cementedBond:
+    // an intact bond is evaluated across a gap (it breaks when open,
+    // counted); other laws: an intact bond (a state read) ends the chunk
+    // and goes through the kernel (pairContact)
+    typedef hertzHistoryBlockLanes<Width> block;
+    typedef typename block::ops ops;
+    typedef hertzHistoryBlockEvaluates<Kernel> blockLaw;
+
+    const vector* __restrict__ x = x_.cdata();
+    const vector* __restrict__ v = v_.cdata();
+    const vector* __restrict__ w = omega_.cdata();
+    vector* __restrict__ f = f_.data();
+    vector* __restrict__ t = torque_.data();
+    const pairConstants* __restrict__ pc = pairConst_.cdata();
+    pairEntry* __restrict__ pe = pairs_.data();
+    const label np = pairs_.size();
+    const label nOwn = nOwned();
+
+    constexpr label chunk = 64;
+    label touching[chunk + Width];
+    const bool cohesion = blockLaw::cohesion;
+    const bool bonds = blockLaw::bonds;
+    const bool reduce = kernel.tangentialReduce();
+
+    label k = 0;
+    while (k < np)
+    {
+        label nt = 0;
+        bool bondedPair = false;
+        for (; k < np && nt < chunk; ++k)
+        {
+            const pairConstants& q = pc[k];
+            contactHistory& h = pe[k].history;
+            const bool intact = h.bond == contactHistory::bondState::intact;
+            if (intact && !bonds)
+            {
+                bondedPair = true;
+                break;
+            }
+            if
+            (
+                !intact
+             && magSqr(x[q.i] - x[q.j]) >= q.halfDSum*q.halfDSum
+            )
+            {
+                h.resetSprings();
+                kernel.cohesion().separate(h);
+                continue;
+            }
+            touching[nt++] = k;
+        }
+        // A last block of fewer: its other lanes copies of the last pair,
+        // unused
+        for (label l = nt; l < nt + Width && nt; ++l)
+        {
+            touching[l] = touching[nt - 1];
+        }
+
+        for (label b = 0; b < nt; b += Width)
+        {
+            const label* __restrict__ kl = touching + b;
+            const auto pair = [pc, kl](const label l) -> const pairConstants&
+            {
+                return pc[kl[l]];
+            };
+            const auto coeffs =
+                [pc, kl](const label l) -> const contactPairCoefficients&
+            {
+                return *pc[kl[l]].coeffs;
+            };
+
+            typename block::input in;
+            for (direction d = 0; d < 3; ++d)
+            {
+                in.dx[d] =
+                    ops::gather([&](label l){ return x[pair(l).i][d]; })
+                  - ops::gather([&](label l){ return x[pair(l).j][d]; });
+                in.vr[d] =
+                    ops::gather([&](label l){ return v[pair(l).i][d]; })
+                  - ops::gather([&](label l){ return v[pair(l).j][d]; });
+                in.wI[d] = ops::gather([&](label l){ return w[pair(l).i][d]; });
+                in.wJ[d] = ops::gather([&](label l){ return w[pair(l).j][d]; });
+                in.xi[d] = ops::gather
+                (
+                    [&](label l)
+                    {
+                        return pe[kl[l]].history.shearDisplacement[d];
+                    }
+                );
+            }
+            in.RI = ops::gather([&](label l){ return pair(l).RI; });
+            in.RJ = ops::gather([&](label l){ return pair(l).RJ; });
+            in.RSum = ops::gather([&](label l){ return pair(l).RSum; });
+            in.Rstar = ops::gather([&](label l){ return pair(l).Rstar; });
+            in.mstar = ops::gather([&](label l){ return pair(l).mstar; });
+            // One material pair in every lane (a bed of one material):
+            // its coefficients broadcast, the same values as gathered
+            bool oneMaterialPair = true;
+            for (label l = 1; l < Width; ++l)
+            {
+                oneMaterialPair =
+                    oneMaterialPair && pair(l).coeffs == pair(0).coeffs;
+            }
+            if (oneMaterialPair)
+            {
+                const contactPairCoefficients& c = coeffs(0);
+                in.Y = ops::broadcast(c.effectiveYoungsModulus);
+                in.G = ops::broadcast(c.effectiveShearModulus);
+                in.dampN = ops::broadcast(c.hertzNormalDamping);
+                in.dampT = ops::broadcast(c.hertzTangentialDamping);
+                in.mu = ops::broadcast(c.friction);
+            }
+            else
+            {
+                in.Y = ops::gather
+                (
+                    [&](label l){ return coeffs(l).effectiveYoungsModulus; }
+                );
+                in.G = ops::gather
+                (
+                    [&](label l){ return coeffs(l).effectiveShearModulus; }
+                );
+                in.dampN = ops::gather
+                (
+                    [&](label l){ return coeffs(l).hertzNormalDamping; }
+                );
+                in.dampT = ops::gather
+                (
+                    [&](label l){ return coeffs(l).hertzTangentialDamping; }
+                );
+                in.mu =
+                    ops::gather([&](label l){ return coeffs(l).friction; });
+            }
+            bool coh[Width];
+            in.chi = ops::gather
+            (
+                [&](label l)
+                {
+                    return blockLaw::pull
+                    (
+                        kernel.cohesion(), coeffs(l), pe[kl[l]].history,
+                        coh[l]
+                    );
+                }
+            );
+            in.cohesive = ops::gatherMask([&](label l){ return coh[l]; });
+
+            typename block::output out;
+            block::evaluate(in, historyDeltaT, cohesion, reduce, out);
+
+            const label nl = min(nt - b, label(Width));
+            for (label l = 0; l < nl; ++l)
+            {
+                const pairConstants& q = pc[kl[l]];
+                contactHistory& h = pe[kl[l]].history;
+                if (!(out.overlap[l] > 0))
+                {
+                    const bool intact =
+                        h.bond == contactHistory::bondState::intact;
+                    h.resetSprings();
+                    kernel.cohesion().separate(h);
+                    if
+                    (
+                        intact
+                     && h.bond != contactHistory::bondState::intact
+                     && q.i < nOwn
+                    )
+                    {
+                        ++nBrokenBonds_;
+                    }
+                    continue;
+                }
+                const vector F(out.F[0][l], out.F[1][l], out.F[2][l]);
+                f[q.i] += F;
+                f[q.j] -= F;
+                t[q.i] += vector(out.TI[0][l], out.TI[1][l], out.TI[2][l]);
+                t[q.j] += vector(out.TJ[0][l], out.TJ[1][l], out.TJ[2][l]);
+                h.shearDisplacement =
+                    vector(out.xi[0][l], out.xi[1][l], out.xi[2][l]);
+                if (q.i < nOwn)
+                {
+                    ++nc;
+                }
+            }
+        }
+
+        if (bondedPair)
+        {
+            pairContact(kernel, historyDeltaT, k, nc);
+            ++k;
+        }
+    }
+}
+
+
+#if defined(HERTZHISTORYBLOCK_AVX2)
+template<class Kernel>
+DEMCLOUD_FLATTEN
+void Foam::demCloud::contactBlocksAvx2
+(
+    const Kernel& kernel,
+    const scalar historyDeltaT,
+    label& nc
+)
+{
+    contactBlockLoop<4>(kernel, historyDeltaT, nc);
+}
+#endif
+
+
+template<class Kernel>
 DEMCLOUD_FLATTEN
 void Foam::demCloud::contactLoops
 (
@@ -122,233 +448,29 @@ void Foam::demCloud::contactLoops
 
     // The grain-grain pairs
     {
-        const pairConstants* __restrict__ pc = pairConst_.cdata();
-        pairEntry* __restrict__ pe = pairs_.data();
-        const label np = pairs_.size();
-        // A pair is counted on the processor of its lower-id grain i
-        // (decomposed: a pair across a boundary is on both)
-        const label nOwn = nOwned();
-
         label nc = 0;
-
-        // One pair by the composed kernel
-        const auto evaluatePair = [&, x, v, w, f, t, pc, pe](const label k)
-        {
-            const pairConstants& q = pc[k];
-            contactHistory& h = pe[k].history;
-            const label i = q.i;
-            const label j = q.j;
-            const vector dx(x[i] - x[j]);
-            const scalar r2 = magSqr(dx);
-            // An intact bond is evaluated across a gap too (parallelBond;
-            // the kernel decides: cohesion().bonded(), separate())
-            const bool bonded = h.bond == contactHistory::bondState::intact;
-            if (!bonded && r2 >= q.halfDSum*q.halfDSum)
-            {
-                open(h);
-                return;
-            }
-
-            const contactGeometry g
-            (
-                contactGeometry::particleParticle
-                (
-                    dx, ::sqrt(r2), q.RI, q.RJ, q.RSum, q.Rstar, q.mstar,
-                    v[i], v[j], w[i], w[j]
-                )
-            );
-
-            contactForce cf;
-            kernel.evaluate(*q.coeffs, g, historyDeltaT, h, cf);
-
-            f[i] += cf.force;
-            f[j] -= cf.force;
-            t[i] += cf.torqueI;
-            t[j] += cf.torqueJ;
-            if (g.overlap > 0 && i < nOwn)
-            {
-                ++nc;
-            }
-            if
-            (
-                bonded && h.bond != contactHistory::bondState::intact
-             && i < nOwn
-            )
-            {
-                ++nBrokenBonds_;
-            }
-        };
-
-        typedef hertzHistoryBlock::evaluates<Kernel> blockLaw;
+        typedef hertzHistoryBlockEvaluates<Kernel> blockLaw;
         if
         (
             !contactBlocks_ || !blockLaw::value
          || !blockLaw::available(kernel.cohesion())
         )
         {
+            const label np = pairs_.size();
             for (label k = 0; k < np; ++k)
             {
-                evaluatePair(k);
+                pairContact(kernel, historyDeltaT, k, nc);
             }
         }
+        #if defined(HERTZHISTORYBLOCK_AVX2)
+        else if (contactSimd_ == simdType::avx2)
+        {
+            contactBlocksAvx2(kernel, historyDeltaT, nc);
+        }
+        #endif
         else
         {
-            // The law two contacts at a time (hertzHistoryBlock): per chunk
-            // of pairs the touching ones listed, then evaluated in blocks
-            // and added in the pairs' order (the sums of the loop above).
-            // cementedBond: an intact bond is evaluated across a gap (it
-            // breaks when open, counted); other laws: an intact bond (a
-            // state read) ends the chunk and goes through the kernel
-            typedef hertzHistoryBlock::lanes lanes;
-            constexpr label chunk = 64;
-            label touching[chunk];
-            const bool cohesion = blockLaw::cohesion;
-            const bool bonds = blockLaw::bonds;
-            const bool reduce = kernel.tangentialReduce();
-
-            label k = 0;
-            while (k < np)
-            {
-                label nt = 0;
-                bool bondedPair = false;
-                for (; k < np && nt < chunk; ++k)
-                {
-                    const pairConstants& q = pc[k];
-                    contactHistory& h = pe[k].history;
-                    const bool intact =
-                        h.bond == contactHistory::bondState::intact;
-                    if (intact && !bonds)
-                    {
-                        bondedPair = true;
-                        break;
-                    }
-                    if
-                    (
-                        !intact
-                     && magSqr(x[q.i] - x[q.j]) >= q.halfDSum*q.halfDSum
-                    )
-                    {
-                        open(h);
-                        continue;
-                    }
-                    touching[nt++] = k;
-                }
-
-                for (label b = 0; b < nt; b += hertzHistoryBlock::width)
-                {
-                    // A last block of one: lane 1 a copy of lane 0, unused
-                    const label kl[2] =
-                    {
-                        touching[b], touching[b + 1 < nt ? b + 1 : b]
-                    };
-                    const pairConstants& q0 = pc[kl[0]];
-                    const pairConstants& q1 = pc[kl[1]];
-                    const vector& xi0 = pe[kl[0]].history.shearDisplacement;
-                    const vector& xi1 = pe[kl[1]].history.shearDisplacement;
-                    const contactPairCoefficients& c0 = *q0.coeffs;
-                    const contactPairCoefficients& c1 = *q1.coeffs;
-
-                    hertzHistoryBlock::input in;
-                    for (direction d = 0; d < 3; ++d)
-                    {
-                        in.dx[d] =
-                            lanes{x[q0.i][d], x[q1.i][d]}
-                          - lanes{x[q0.j][d], x[q1.j][d]};
-                        in.vr[d] =
-                            lanes{v[q0.i][d], v[q1.i][d]}
-                          - lanes{v[q0.j][d], v[q1.j][d]};
-                        in.wI[d] = lanes{w[q0.i][d], w[q1.i][d]};
-                        in.wJ[d] = lanes{w[q0.j][d], w[q1.j][d]};
-                        in.xi[d] = lanes{xi0[d], xi1[d]};
-                    }
-                    in.RI = lanes{q0.RI, q1.RI};
-                    in.RJ = lanes{q0.RJ, q1.RJ};
-                    in.RSum = lanes{q0.RSum, q1.RSum};
-                    in.Rstar = lanes{q0.Rstar, q1.Rstar};
-                    in.mstar = lanes{q0.mstar, q1.mstar};
-                    in.Y = lanes
-                    {
-                        c0.effectiveYoungsModulus, c1.effectiveYoungsModulus
-                    };
-                    in.G = lanes
-                    {
-                        c0.effectiveShearModulus, c1.effectiveShearModulus
-                    };
-                    in.dampN = lanes
-                    {
-                        c0.hertzNormalDamping, c1.hertzNormalDamping
-                    };
-                    in.dampT = lanes
-                    {
-                        c0.hertzTangentialDamping, c1.hertzTangentialDamping
-                    };
-                    in.mu = lanes{c0.friction, c1.friction};
-                    bool coh0, coh1;
-                    const contactHistory& h0 = pe[kl[0]].history;
-                    const contactHistory& h1 = pe[kl[1]].history;
-                    in.chi = lanes
-                    {
-                        blockLaw::pull(kernel.cohesion(), c0, h0, coh0),
-                        blockLaw::pull(kernel.cohesion(), c1, h1, coh1)
-                    };
-                    in.cohesive = hertzHistoryBlock::laneMask
-                    {
-                        coh0 ? -1L : 0L, coh1 ? -1L : 0L
-                    };
-
-                    hertzHistoryBlock::output out;
-                    hertzHistoryBlock::evaluate
-                    (
-                        in, historyDeltaT, cohesion, reduce, out
-                    );
-
-                    const label nl = min(nt - b, label(2));
-                    for (label l = 0; l < nl; ++l)
-                    {
-                        const pairConstants& q = pc[kl[l]];
-                        contactHistory& h = pe[kl[l]].history;
-                        if (!(out.overlap[l] > 0))
-                        {
-                            const bool intact =
-                                h.bond == contactHistory::bondState::intact;
-                            open(h);
-                            if
-                            (
-                                intact
-                             && h.bond != contactHistory::bondState::intact
-                             && q.i < nOwn
-                            )
-                            {
-                                ++nBrokenBonds_;
-                            }
-                            continue;
-                        }
-                        const vector F(out.F[0][l], out.F[1][l], out.F[2][l]);
-                        f[q.i] += F;
-                        f[q.j] -= F;
-                        t[q.i] += vector
-                        (
-                            out.TI[0][l], out.TI[1][l], out.TI[2][l]
-                        );
-                        t[q.j] += vector
-                        (
-                            out.TJ[0][l], out.TJ[1][l], out.TJ[2][l]
-                        );
-                        h.shearDisplacement =
-                            vector(out.xi[0][l], out.xi[1][l], out.xi[2][l]);
-                        if (q.i < nOwn)
-                        {
-                            ++nc;
-                        }
-                    }
-                }
-
-                if (bondedPair)
-                {
-                    evaluatePair(k);
-                    ++k;
-                }
-            }
+            contactBlockLoop<2>(kernel, historyDeltaT, nc);
         }
         nContacts_ = nc;
     }

@@ -10,7 +10,7 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Class
-    Foam::hertzHistoryBlock
+    Foam::hertzHistoryBlockLanes
 
 Group
     grpMicpCohesion
@@ -18,24 +18,31 @@ Group
 Description
     The composed contact law hertzMindlin + tangential history + sjkr, no
     cohesion or cementedBond (healed none or sjkr) + no rolling resistance
-    of two particle-particle contacts
-    at a time (issue 17): the pairs' positions, velocities, springs and
-    constants gathered into lanes (structure of arrays, two doubles per
-    lane vector: SSE2, the x86-64 baseline; GCC vector extensions, so any
-    target GCC or clang compiles), the law evaluated without branches
-    (sliding and the open lanes by masks), the results scattered back by
-    the caller in the pairs' order.
+    of Width particle-particle contacts at a time (issue 17): the pairs'
+    positions, velocities, springs and constants gathered into lanes
+    (structure of arrays; GCC vector extensions), the law evaluated without
+    branches (sliding and the open lanes by masks), the results scattered
+    back by the caller in the pairs' order.
+
+    Two widths: hertzHistoryBlock (2 lanes, 16-byte vectors: SSE2, the
+    x86-64 baseline, so any x86-64 processor; elsewhere plain code) and
+    hertzHistoryBlockAvx2 (4 lanes, 32-byte vectors, x86-64 GCC or clang
+    only): its square root is an AVX instruction, so it must be inlined
+    into a function of target "avx2" (demCloud::contactBlocksAvx2, chosen
+    at run time by __builtin_cpu_supports("avx2"); demCloud's contactSimd
+    forces either).
 
     The same law as contactKernel::evaluate with those kernels, each lane
     the same floating-point operations in the same order (hertzMindlin.H,
     tangentialHistory.H, sjkr.H, contactGeometry::particleParticle): bit
-    for bit the composed kernel's forces, torques and springs (unit test
-    hertzHistoryBlockTest; the settled 514-grain bed of bench/liggghts
-    after 20,000 steps: every file of the time folder the same with
-    demCloud's contactBlocks on and off, bench/demCloud/README), as long as
-    the compiler does not contract a*b + c into a fused multiply-add (the
-    project's flags: no -march, so no FMA; an FMA target would give
-    round-off differences only).
+    for bit the composed kernel's forces, torques and springs at either
+    width (unit test hertzHistoryBlockTest; the settled 514-grain bed of
+    bench/liggghts after 20,000 steps: every file of the time folder the
+    same with demCloud's contactBlocks on and off and contactSimd sse2 and
+    avx2, bench/demCloud/README), as long as the compiler does not contract
+    a*b + c into a fused multiply-add: the project's flags have no -march
+    and the AVX2 target is "avx2" without "fma", so no FMA (the unit test
+    fails with "avx2,fma").
 
     A lane of overlap <= 0 (a pair the cloud's cut-off admitted at the
     round-off of R_i + R_j) gives no force and is reported open: the caller
@@ -61,6 +68,18 @@ SourceFiles
 
 #if defined(__SSE2__)
     #include <emmintrin.h>
+#endif
+
+// The four-lane block (AVX2) where GCC or clang compile for x86-64: its
+// functions carry the target attribute, the caller dispatches at run time
+// (__builtin_cpu_supports). No FMA: a*b + c stays two roundings, so that
+// both widths give the same doubles on every x86-64 processor
+#if defined(__x86_64__) && defined(__GNUC__)
+    #define HERTZHISTORYBLOCK_AVX2 1
+    #define HERTZHISTORYBLOCK_TARGET_AVX2 __attribute__((target("avx2")))
+    #include <immintrin.h>
+#else
+    #define HERTZHISTORYBLOCK_TARGET_AVX2
 #endif
 
 #include <cmath>
@@ -100,24 +119,148 @@ struct hertzHistoryBlockPull
 };
 
 
+//- Which composed kernels the block evaluates: value; cohesion (an SJKR
+//  pull in some lanes); bonds (cementedBond: an intact bond is evaluated
+//  across a gap and breaks when open); available(cohesion kernel) at run
+//  time; the pull of a contact (chi, and whether there is one) by
+//  pull(cohesion kernel, c, h). None but the specialisations below.
+template<class Kernel>
+struct hertzHistoryBlockEvaluates
+:
+    public hertzHistoryBlockPull<false, false>
+{};
+
+
+// The four-lane functions return 32-byte vectors: GCC warns that the ABI
+// of such a call differs with and without AVX. They are inline and are
+// inlined into the AVX2 callers (flatten): no such call is made
+#if defined(__GNUC__) && !defined(__clang__)
+    #pragma GCC diagnostic push
+    #pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 /*---------------------------------------------------------------------------*\
-                      Class hertzHistoryBlock Declaration
+                      Class hertzHistoryLanes Declaration
 \*---------------------------------------------------------------------------*/
 
-class hertzHistoryBlock
+//- The lane vectors of a block of Width contacts and the operations that
+//  are not GCC vector-extension operators (the square root, any, the
+//  gather of a lane per contact)
+template<int Width>
+struct hertzHistoryLanes;
+
+
+//- Two lanes: SSE2, the x86-64 baseline (or two scalars elsewhere)
+template<>
+struct hertzHistoryLanes<2>
+{
+    typedef double lanes __attribute__((vector_size(16)));
+    typedef decltype(lanes() > lanes()) laneMask;
+
+    static inline lanes broadcast(const scalar s)
+    {
+        return lanes{s, s};
+    }
+
+    //- The lane vector {f(0), f(1)}
+    template<class F>
+    static inline lanes gather(const F& f)
+    {
+        return lanes{f(0), f(1)};
+    }
+
+    //- The mask {b(0), b(1)}
+    template<class F>
+    static inline laneMask gatherMask(const F& b)
+    {
+        return laneMask{b(0) ? -1L : 0L, b(1) ? -1L : 0L};
+    }
+
+    static inline lanes sqrt(const lanes& a)
+    {
+        #if defined(__SSE2__)
+        return lanes(_mm_sqrt_pd(__m128d(a)));
+        #else
+        return lanes{std::sqrt(a[0]), std::sqrt(a[1])};
+        #endif
+    }
+
+    static inline bool any(const laneMask& m)
+    {
+        return (m[0] | m[1]) != 0;
+    }
+};
+
+
+#if defined(HERTZHISTORYBLOCK_AVX2)
+
+//- Four lanes: AVX2 (x86-64 only; the square root an AVX instruction, so
+//  the block code must be inlined into a function of target "avx2",
+//  called only where the processor has it: demCloud's contactSimd)
+template<>
+struct hertzHistoryLanes<4>
+{
+    typedef double lanes __attribute__((vector_size(32)));
+    typedef decltype(lanes() > lanes()) laneMask;
+
+    static inline lanes broadcast(const scalar s)
+    {
+        return lanes{s, s, s, s};
+    }
+
+    template<class F>
+    static inline lanes gather(const F& f)
+    {
+        return lanes{f(0), f(1), f(2), f(3)};
+    }
+
+    template<class F>
+    static inline laneMask gatherMask(const F& b)
+    {
+        return laneMask
+        {
+            b(0) ? -1L : 0L, b(1) ? -1L : 0L,
+            b(2) ? -1L : 0L, b(3) ? -1L : 0L
+        };
+    }
+
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline lanes sqrt(const lanes& a)
+    {
+        return lanes(_mm256_sqrt_pd(__m256d(a)));
+    }
+
+    static inline bool any(const laneMask& m)
+    {
+        return ((m[0] | m[1]) | (m[2] | m[3])) != 0;
+    }
+};
+
+#endif
+
+
+/*---------------------------------------------------------------------------*\
+                    Class hertzHistoryBlockLanes Declaration
+\*---------------------------------------------------------------------------*/
+
+template<int Width>
+class hertzHistoryBlockLanes
 {
 public:
 
     // Public Data Types
 
-        //- Two doubles, one per contact
-        typedef double lanes __attribute__((vector_size(16)));
+        //- The lane operations
+        typedef hertzHistoryLanes<Width> ops;
+
+        //- Width doubles, one per contact
+        typedef typename ops::lanes lanes;
 
         //- A mask per lane (all bits set: true)
-        typedef decltype(lanes() > lanes()) laneMask;
+        typedef typename ops::laneMask laneMask;
 
         //- Contacts per block
-        static constexpr int width = 2;
+        static constexpr int width = Width;
 
         //- The gathered state of the block's contacts (components x, y, z)
         struct input
@@ -152,16 +295,9 @@ public:
             lanes overlap;
         };
 
-        //- Which composed kernels the block evaluates: value; cohesion
-        //  (an SJKR pull in some lanes); bonds (cementedBond: an intact
-        //  bond is evaluated across a gap and breaks when open);
-        //  available(cohesion kernel) at run time; the pull of a contact
-        //  (chi, and whether there is one) by pull(cohesion kernel, c, h)
+        //- Which composed kernels the block evaluates
         template<class Kernel>
-        struct evaluates
-        :
-            public hertzHistoryBlockPull<false, false>
-        {};
+        using evaluates = hertzHistoryBlockEvaluates<Kernel>;
 
 
 private:
@@ -170,25 +306,17 @@ private:
 
         static inline lanes broadcast(const scalar s)
         {
-            return lanes{s, s};
+            return ops::broadcast(s);
         }
 
         static inline lanes sqrtLanes(const lanes& a)
         {
-            #if defined(__SSE2__)
-            return lanes(_mm_sqrt_pd(__m128d(a)));
-            #else
-            return lanes{std::sqrt(a[0]), std::sqrt(a[1])};
-            #endif
+            return ops::sqrt(a);
         }
 
         static inline lanes absLanes(const lanes& a)
         {
-            const laneMask noSign =
-            {
-                0x7fffffffffffffffLL, 0x7fffffffffffffffLL
-            };
-            return lanes(laneMask(a) & noSign);
+            return lanes(laneMask(a) & 0x7fffffffffffffffL);
         }
 
         //- m ? a : b per lane
@@ -208,7 +336,8 @@ public:
     // Static Member Functions
 
         //- Evaluate the block. cohesion: sjkr (else no cohesion);
-        //  tangentialReduce: friction capped by the total normal force
+        //  tangentialReduce: friction capped by the total normal force.
+        //  Width 4: to be inlined into a function of target "avx2" only.
         inline static void evaluate
         (
             const input& in,
@@ -296,8 +425,7 @@ public:
             const lanes minusKt = -kt;
             lanes Ft[3] = {minusKt*xi[0], minusKt*xi[1], minusKt*xi[2]};
 
-            const long long anySliding = sliding[0] | sliding[1];
-            if (anySliding)
+            if (ops::any(sliding))
             {
                 // Sliding lanes: xiMagSqr > 0 and kt > 0 (their test), the
                 // other lanes' divisor 1
@@ -337,9 +465,23 @@ public:
 };
 
 
+#if defined(__GNUC__) && !defined(__clang__)
+    #pragma GCC diagnostic pop
+#endif
+
+
+//- Two contacts at a time (SSE2): every x86-64 processor
+typedef hertzHistoryBlockLanes<2> hertzHistoryBlock;
+
+#if defined(HERTZHISTORYBLOCK_AVX2)
+//- Four contacts at a time (AVX2): where the processor has it
+typedef hertzHistoryBlockLanes<4> hertzHistoryBlockAvx2;
+#endif
+
+
 //- The kernels of hertzMindlin + history + sjkr / none + no rolling
 template<>
-struct hertzHistoryBlock::evaluates
+struct hertzHistoryBlockEvaluates
 <
     contactKernel
     <
@@ -354,7 +496,7 @@ struct hertzHistoryBlock::evaluates
 {};
 
 template<>
-struct hertzHistoryBlock::evaluates
+struct hertzHistoryBlockEvaluates
 <
     contactKernel
     <
@@ -371,7 +513,7 @@ struct hertzHistoryBlock::evaluates
 //- cementedBond (cementedBond.H): the bond's SJKR pull while intact, else
 //  the healed SJKR pull or none (healed sjkr2: not in blocks)
 template<>
-struct hertzHistoryBlock::evaluates
+struct hertzHistoryBlockEvaluates
 <
     contactKernel
     <

@@ -10,14 +10,18 @@ License
     General Public License version 3 or later (see LICENSE), as OpenFOAM.
 
 Description
-    hertzHistoryBlock (the law two contacts at a time) against the composed
+    hertzHistoryBlockLanes (the law two contacts at a time, SSE2, and four
+    at a time, AVX2, where the processor has it) against the composed
     kernel it stands for (contactKernel::evaluate with hertzMindlin,
     history, sjkr, no cohesion or cementedBond (half the pairs bonded),
     no rolling), on 4,000 random grain pairs
     of Ottawa 20/30 sizes with random overlaps, velocities, spins and
     springs (sticking and sliding, a few pairs just apart): the forces,
     torques and springs must be the same bit for bit (each lane is the
-    same operations in the same order), with tangentialReduce off and on.
+    same operations in the same order), with tangentialReduce off and on,
+    for both widths: so the AVX2 path gives the SSE2 path's doubles. The
+    test fails with the four-lane block compiled for "avx2,fma" (GCC's
+    contraction into fused multiply-adds; -DEFADEMFOAM_TEST_FMA).
     The reference is the composed kernel, whose physics the other tests of
     this program check against LIGGGHTS and analytic cases.
 
@@ -26,10 +30,17 @@ Description
 #include "testContactLaws.H"
 #include "hertzHistoryBlock.H"
 
+// The four-lane vectors pass between inline functions inlined into the
+// AVX2 evaluateBlock (flatten): GCC's ABI note does not apply
+#if defined(__GNUC__) && !defined(__clang__)
+    #pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 #undef Log
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <type_traits>
 
@@ -77,6 +88,45 @@ randomPair makePair(std::mt19937& gen)
 }
 
 
+//- The block evaluation of width 2 (SSE2, the baseline)
+void evaluateBlock
+(
+    const hertzHistoryBlock::input& in,
+    const scalar dt,
+    const bool cohesion,
+    const bool reduce,
+    hertzHistoryBlock::output& out
+)
+{
+    hertzHistoryBlock::evaluate(in, dt, cohesion, reduce, out);
+}
+
+
+#if defined(HERTZHISTORYBLOCK_AVX2)
+//- The block evaluation of width 4, compiled for AVX2 as demCloud's
+//  contactBlocksAvx2 (target "avx2", everything inlined). Built with
+//  EFADEMFOAM_TEST_FMA defined, it is compiled for "avx2,fma" (GCC then
+//  contracts a*b + c into fused multiply-adds): the test must fail then
+#if defined(EFADEMFOAM_TEST_FMA)
+__attribute__((target("avx2,fma"), flatten))
+#else
+__attribute__((target("avx2"), flatten))
+#endif
+void evaluateBlock
+(
+    const hertzHistoryBlockAvx2::input& in,
+    const scalar dt,
+    const bool cohesion,
+    const bool reduce,
+    hertzHistoryBlockAvx2::output& out
+)
+{
+    hertzHistoryBlockAvx2::evaluate(in, dt, cohesion, reduce, out);
+}
+#endif
+
+
+template<int Width>
 void compareWithKernel
 (
     const std::string& cohesionModel,
@@ -84,6 +134,9 @@ void compareWithKernel
     const std::string& healed = "none"
 )
 {
+    typedef hertzHistoryBlockLanes<Width> block;
+    typedef typename block::ops ops;
+
     const contactLaw law
     (
         makeDict
@@ -112,20 +165,21 @@ void compareWithKernel
         [&](const auto& kernel)
         {
             typedef typename std::decay<decltype(kernel)>::type kernelType;
-            ASSERT_TRUE(hertzHistoryBlock::evaluates<kernelType>::value);
-            const bool cohesion =
-                hertzHistoryBlock::evaluates<kernelType>::cohesion;
+            typedef hertzHistoryBlockEvaluates<kernelType> blockLaw;
+            ASSERT_TRUE(blockLaw::value);
+            const bool cohesion = blockLaw::cohesion;
             ASSERT_EQ(cohesion, cohesionModel != "none");
             const bool bonds = cohesionModel == "cementedBond";
 
-            typedef hertzHistoryBlock::lanes lanes;
-            for (label b = 0; b < 2000; ++b)
+            // 4,000 pairs whatever the width
+            for (label b = 0; b < 4000/Width; ++b)
             {
-                const randomPair p[2] = {makePair(gen), makePair(gen)};
+                randomPair p[Width];
                 // cementedBond: half the pairs bonded, chi 1e4 - 1e5 J/m^3
-                contactHistory h0[2];
-                for (label l = 0; l < 2; ++l)
+                contactHistory h0[Width];
+                for (label l = 0; l < Width; ++l)
                 {
+                    p[l] = makePair(gen);
                     h0[l].shearDisplacement = p[l].xi;
                     if (bonds && gen() % 2)
                     {
@@ -135,59 +189,54 @@ void compareWithKernel
                     }
                 }
 
-                hertzHistoryBlock::input in;
+                typename block::input in;
                 for (direction d = 0; d < 3; ++d)
                 {
                     in.dx[d] =
-                        lanes{p[0].xI[d], p[1].xI[d]}
-                      - lanes{p[0].xJ[d], p[1].xJ[d]};
+                        ops::gather([&](label l){ return p[l].xI[d]; })
+                      - ops::gather([&](label l){ return p[l].xJ[d]; });
                     in.vr[d] =
-                        lanes{p[0].vI[d], p[1].vI[d]}
-                      - lanes{p[0].vJ[d], p[1].vJ[d]};
-                    in.wI[d] = lanes{p[0].wI[d], p[1].wI[d]};
-                    in.wJ[d] = lanes{p[0].wJ[d], p[1].wJ[d]};
-                    in.xi[d] = lanes{p[0].xi[d], p[1].xi[d]};
+                        ops::gather([&](label l){ return p[l].vI[d]; })
+                      - ops::gather([&](label l){ return p[l].vJ[d]; });
+                    in.wI[d] = ops::gather([&](label l){ return p[l].wI[d]; });
+                    in.wJ[d] = ops::gather([&](label l){ return p[l].wJ[d]; });
+                    in.xi[d] = ops::gather([&](label l){ return p[l].xi[d]; });
                 }
-                scalar Rstar[2], mstar[2];
-                for (label l = 0; l < 2; ++l)
+                scalar Rstar[Width], mstar[Width];
+                for (label l = 0; l < Width; ++l)
                 {
                     // As demCloud::makePairConstants
                     Rstar[l] = p[l].RI*p[l].RJ/(p[l].RI + p[l].RJ);
                     mstar[l] = p[l].mI*p[l].mJ/(p[l].mI + p[l].mJ);
                 }
-                in.RI = lanes{p[0].RI, p[1].RI};
-                in.RJ = lanes{p[0].RJ, p[1].RJ};
-                in.RSum = lanes{p[0].RI + p[0].RJ, p[1].RI + p[1].RJ};
-                in.Rstar = lanes{Rstar[0], Rstar[1]};
-                in.mstar = lanes{mstar[0], mstar[1]};
-                in.Y =
-                    lanes{c.effectiveYoungsModulus, c.effectiveYoungsModulus};
-                in.G = lanes{c.effectiveShearModulus, c.effectiveShearModulus};
-                in.dampN = lanes{c.hertzNormalDamping, c.hertzNormalDamping};
-                in.dampT =
-                    lanes{c.hertzTangentialDamping, c.hertzTangentialDamping};
-                in.mu = lanes{c.friction, c.friction};
-                bool coh[2];
-                in.chi = lanes
-                {
-                    hertzHistoryBlock::evaluates<kernelType>::pull
-                    (
-                        kernel.cohesion(), c, h0[0], coh[0]
-                    ),
-                    hertzHistoryBlock::evaluates<kernelType>::pull
-                    (
-                        kernel.cohesion(), c, h0[1], coh[1]
-                    )
-                };
-                in.cohesive = hertzHistoryBlock::laneMask
-                {
-                    coh[0] ? -1L : 0L, coh[1] ? -1L : 0L
-                };
+                in.RI = ops::gather([&](label l){ return p[l].RI; });
+                in.RJ = ops::gather([&](label l){ return p[l].RJ; });
+                in.RSum =
+                    ops::gather([&](label l){ return p[l].RI + p[l].RJ; });
+                in.Rstar = ops::gather([&](label l){ return Rstar[l]; });
+                in.mstar = ops::gather([&](label l){ return mstar[l]; });
+                in.Y = ops::broadcast(c.effectiveYoungsModulus);
+                in.G = ops::broadcast(c.effectiveShearModulus);
+                in.dampN = ops::broadcast(c.hertzNormalDamping);
+                in.dampT = ops::broadcast(c.hertzTangentialDamping);
+                in.mu = ops::broadcast(c.friction);
+                bool coh[Width];
+                in.chi = ops::gather
+                (
+                    [&](label l)
+                    {
+                        return blockLaw::pull
+                        (
+                            kernel.cohesion(), c, h0[l], coh[l]
+                        );
+                    }
+                );
+                in.cohesive = ops::gatherMask([&](label l){ return coh[l]; });
 
-                hertzHistoryBlock::output out;
-                hertzHistoryBlock::evaluate(in, dt, cohesion, reduce, out);
+                typename block::output out;
+                evaluateBlock(in, dt, cohesion, reduce, out);
 
-                for (label l = 0; l < 2; ++l)
+                for (label l = 0; l < Width; ++l)
                 {
                     const vector dx(p[l].xI - p[l].xJ);
                     const contactGeometry g
@@ -216,8 +265,8 @@ void compareWithKernel
                     for (direction d = 0; d < 3; ++d)
                     {
                         ASSERT_EQ(out.F[d][l], f.force[d])
-                            << "pair " << 2*b + l << " component "
-                            << label(d);
+                            << "width " << Width << " pair "
+                            << Width*b + l << " component " << label(d);
                         ASSERT_EQ(out.TI[d][l], f.torqueI[d]);
                         ASSERT_EQ(out.TJ[d][l], f.torqueJ[d]);
                         ASSERT_EQ(out.xi[d][l], h.shearDisplacement[d]);
@@ -233,6 +282,29 @@ void compareWithKernel
     EXPECT_GT(nOpen, 20);
 }
 
+
+//- Width 2 always; width 4 where the processor has AVX2 (else skipped:
+//  demCloud then runs width 2)
+void compareBothWidths
+(
+    const std::string& cohesionModel,
+    const bool reduce,
+    const std::string& healed = "none"
+)
+{
+    compareWithKernel<2>(cohesionModel, reduce, healed);
+    #if defined(HERTZHISTORYBLOCK_AVX2)
+    if (__builtin_cpu_supports("avx2"))
+    {
+        compareWithKernel<4>(cohesionModel, reduce, healed);
+    }
+    else
+    {
+        std::cout << "no AVX2: the four-lane block not tested" << std::endl;
+    }
+    #endif
+}
+
 } // End anonymous namespace
 
 
@@ -240,19 +312,19 @@ void compareWithKernel
 
 TEST(hertzHistoryBlock, sameBitsAsComposedKernelSjkr)
 {
-    compareWithKernel("sjkr", false);
+    compareBothWidths("sjkr", false);
 }
 
 
 TEST(hertzHistoryBlock, sameBitsAsComposedKernelSjkrTangentialReduce)
 {
-    compareWithKernel("sjkr", true);
+    compareBothWidths("sjkr", true);
 }
 
 
 TEST(hertzHistoryBlock, sameBitsAsComposedKernelNoCohesion)
 {
-    compareWithKernel("none", false);
+    compareBothWidths("none", false);
 }
 
 
@@ -260,8 +332,8 @@ TEST(hertzHistoryBlock, sameBitsAsComposedKernelCementedBond)
 {
     // Half the pairs bonded (the bond's chi), the others healed by SJKR
     // (the material's chi) or without a pull
-    compareWithKernel("cementedBond", false, "sjkr");
-    compareWithKernel("cementedBond", false, "none");
+    compareBothWidths("cementedBond", false, "sjkr");
+    compareBothWidths("cementedBond", false, "none");
 }
 
 
