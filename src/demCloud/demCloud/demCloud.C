@@ -615,7 +615,7 @@ void Foam::demCloud::evolve(const label nSubSteps)
         verletIntegrator::halfKick
         (
             *this, dt, fluidVelocity_, K, fluidForce_, fluidImpulse_, true,
-            nOwned()
+            nOwned(), contactSimd_ == simdType::avx2
         );
         verletIntegrator::drift(*this, dt, moved);
 
@@ -667,7 +667,7 @@ void Foam::demCloud::evolve(const label nSubSteps)
         verletIntegrator::halfKick
         (
             *this, dt, fluidVelocity_, K, fluidForce_, fluidImpulse_, false,
-            nOwned()
+            nOwned(), contactSimd_ == simdType::avx2
         );
 
         demTime_ += dt;

@@ -209,7 +209,7 @@ inline void Foam::demCloud::contactBlockLoop
 (
     const Kernel& kernel,
     const scalar historyDeltaT,
-    label& nc
+    label& ncTotal
 )
 {
     // The law Width contacts at a time (hertzHistoryBlockLanes): per chunk
@@ -231,6 +231,8 @@ inline void Foam::demCloud::contactBlockLoop
     pairEntry* __restrict__ pe = pairs_.data();
     const label np = pairs_.size();
     const label nOwn = nOwned();
+    // Counted here (a register), added to ncTotal at the end
+    label nc = 0;
 
     constexpr label chunk = 64;
     label touching[chunk + Width];
@@ -285,17 +287,31 @@ inline void Foam::demCloud::contactBlockLoop
                 return *pc[kl[l]].coeffs;
             };
 
+            // The lanes' grains as offsets into the arrays' doubles (one
+            // index register per lane for x, v and omega: unrolled, the
+            // components are fixed displacements)
+            label oI[Width], oJ[Width];
+            for (label l = 0; l < Width; ++l)
+            {
+                oI[l] = 3*pair(l).i;
+                oJ[l] = 3*pair(l).j;
+            }
+            const scalar* __restrict__ xs = x[0].cdata();
+            const scalar* __restrict__ vs = v[0].cdata();
+            const scalar* __restrict__ ws = w[0].cdata();
+
             typename block::input in;
+            #pragma GCC unroll 3
             for (direction d = 0; d < 3; ++d)
             {
                 in.dx[d] =
-                    ops::gather([&](label l){ return x[pair(l).i][d]; })
-                  - ops::gather([&](label l){ return x[pair(l).j][d]; });
+                    ops::gather([&](label l){ return xs[oI[l] + d]; })
+                  - ops::gather([&](label l){ return xs[oJ[l] + d]; });
                 in.vr[d] =
-                    ops::gather([&](label l){ return v[pair(l).i][d]; })
-                  - ops::gather([&](label l){ return v[pair(l).j][d]; });
-                in.wI[d] = ops::gather([&](label l){ return w[pair(l).i][d]; });
-                in.wJ[d] = ops::gather([&](label l){ return w[pair(l).j][d]; });
+                    ops::gather([&](label l){ return vs[oI[l] + d]; })
+                  - ops::gather([&](label l){ return vs[oJ[l] + d]; });
+                in.wI[d] = ops::gather([&](label l){ return ws[oI[l] + d]; });
+                in.wJ[d] = ops::gather([&](label l){ return ws[oJ[l] + d]; });
                 in.xi[d] = ops::gather
                 (
                     [&](label l)
@@ -406,6 +422,8 @@ inline void Foam::demCloud::contactBlockLoop
             ++k;
         }
     }
+
+    ncTotal += nc;
 }
 
 

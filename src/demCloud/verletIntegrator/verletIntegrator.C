@@ -86,6 +86,115 @@ void Foam::verletIntegrator::kick
 }
 
 
+#if defined(VERLETINTEGRATOR_AVX2)
+template<bool Drift>
+__attribute__((target("avx2")))
+void Foam::verletIntegrator::kickNoFluidAvx2
+(
+    demGrains& g,
+    const scalar dt,
+    const label n
+)
+{
+    typedef double lanes __attribute__((vector_size(32)));
+    typedef long long laneIndex __attribute__((vector_size(32)));
+
+    const scalar h = 0.5*dt;
+    const bool* __restrict__ frozen = g.frozen_.cdata();
+    const scalar* __restrict__ invMass = g.invMass_.cdata();
+    const scalar* __restrict__ invInertia = g.invInertia_.cdata();
+    const scalar* __restrict__ f = g.f_.cdata()->cdata();
+    const scalar* __restrict__ torque = g.torque_.cdata()->cdata();
+    scalar* __restrict__ v = g.v_.data()->data();
+    scalar* __restrict__ x = g.x_.data()->data();
+    scalar* __restrict__ omega = g.omega_.data()->data();
+
+    // The scalar loop's grain i (kick: the same operations)
+    const auto kickOne = [=](const label i)
+    {
+        if (frozen[i])
+        {
+            return;
+        }
+        const scalar a = h*invMass[i];
+        const scalar b = h*invInertia[i];
+        for (label c = 3*i; c < 3*i + 3; ++c)
+        {
+            v[c] += a*f[c];
+            if (Drift)
+            {
+                x[c] += dt*v[c];
+            }
+            omega[c] += b*torque[c];
+        }
+    };
+
+    // Four doubles at any 8-byte boundary
+    typedef double unaligned
+        __attribute__((vector_size(32), aligned(8), may_alias));
+    #define load(p) lanes(*reinterpret_cast<const unaligned*>(p))
+    #define store(p, r) (*reinterpret_cast<unaligned*>(p) = (r))
+
+    // Grains i .. i + 3 are the 12 doubles 3i .. 3i + 11 of each array:
+    // three lane vectors, whose factors are those of grains
+    // (i i i i+1), (i+1 i+1 i+2 i+2), (i+2 i+3 i+3 i+3)
+    const laneIndex s0 = {0, 0, 0, 1};
+    const laneIndex s1 = {1, 1, 2, 2};
+    const laneIndex s2 = {2, 3, 3, 3};
+    const lanes hh = {h, h, h, h};
+    const lanes dtt = {dt, dt, dt, dt};
+
+    label i = 0;
+    for (; i + 4 <= n; i += 4)
+    {
+        if (frozen[i] || frozen[i + 1] || frozen[i + 2] || frozen[i + 3])
+        {
+            for (label l = i; l < i + 4; ++l)
+            {
+                kickOne(l);
+            }
+            continue;
+        }
+        const label o = 3*i;
+        const lanes a = hh*load(invMass + i);
+        const lanes b = hh*load(invInertia + i);
+        const lanes as[3] =
+        {
+            __builtin_shuffle(a, s0),
+            __builtin_shuffle(a, s1),
+            __builtin_shuffle(a, s2)
+        };
+        const lanes bs[3] =
+        {
+            __builtin_shuffle(b, s0),
+            __builtin_shuffle(b, s1),
+            __builtin_shuffle(b, s2)
+        };
+        for (label k = 0; k < 3; ++k)
+        {
+            const lanes vNew = load(v + o + 4*k) + as[k]*load(f + o + 4*k);
+            store(v + o + 4*k, vNew);
+            if (Drift)
+            {
+                store(x + o + 4*k, load(x + o + 4*k) + dtt*vNew);
+            }
+            store
+            (
+                omega + o + 4*k,
+                load(omega + o + 4*k) + bs[k]*load(torque + o + 4*k)
+            );
+        }
+    }
+    #undef load
+    #undef store
+    for (; i < n; ++i)
+    {
+        kickOne(i);
+    }
+}
+#endif
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::verletIntegrator::halfKick
@@ -97,10 +206,25 @@ void Foam::verletIntegrator::halfKick
     const UList<vector>& Ff,
     UList<vector>& impulse,
     const bool drift,
-    const label nGrains
+    const label nGrains,
+    const bool avx2
 )
 {
     const label n = (nGrains < 0 ? g.size() : nGrains);
+    #if defined(VERLETINTEGRATOR_AVX2)
+    if (avx2 && K.empty())
+    {
+        if (drift)
+        {
+            kickNoFluidAvx2<true>(g, dt, n);
+        }
+        else
+        {
+            kickNoFluidAvx2<false>(g, dt, n);
+        }
+        return;
+    }
+    #endif
     if (drift)
     {
         kick<true>(g, dt, Uf, K, Ff, impulse, n);

@@ -28,6 +28,12 @@ Description
     h (K (U_f - v) + F_f) per half kick of length h, is known exactly.
     Frozen grains are not integrated.
 
+    Without fluid, where the processor has AVX2 (halfKick's avx2, from
+    demCloud's contactSimd), four grains at a time (kickNoFluidAvx2: the
+    arrays as doubles, each component the same product and sum as the
+    scalar loop, no FMA: the same doubles); a group of four with a frozen
+    grain and the last grains by the scalar loop.
+
     One function, halfKick, is both half kicks: the first with the drift
     (x += dt v), the second without.
 
@@ -40,6 +46,12 @@ SourceFiles
 #define verletIntegrator_H
 
 #include "demGrains.H"
+
+// The no-fluid half kick four grains at a time (AVX2, x86-64 GCC or clang,
+// chosen at run time by the caller)
+#if defined(__x86_64__) && defined(__GNUC__)
+    #define VERLETINTEGRATOR_AVX2 1
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,6 +80,20 @@ class verletIntegrator
         );
 
 
+        #if defined(VERLETINTEGRATOR_AVX2)
+        //- The half kick without fluid, four grains at a time (call only
+        //  where the processor has AVX2)
+        template<bool Drift>
+        __attribute__((target("avx2")))
+        static void kickNoFluidAvx2
+        (
+            demGrains& g,
+            const scalar dt,
+            const label n
+        );
+        #endif
+
+
 public:
 
     // Member Functions
@@ -78,7 +104,9 @@ public:
         //  the drift x += dt v. K empty: no fluid (K = 0, F_f = 0; Uf,
         //  Ff and impulse are not read). nGrains >= 0: the grains
         //  [0, nGrains) only (a decomposed cloud's owned grains; the
-        //  ghosts are refreshed from their owners), -1: all
+        //  ghosts are refreshed from their owners), -1: all. avx2: the
+        //  no-fluid kick four grains at a time (the processor must have
+        //  AVX2; the same numbers)
         static void halfKick
         (
             demGrains& g,
@@ -88,7 +116,8 @@ public:
             const UList<vector>& Ff,
             UList<vector>& impulse,
             const bool drift,
-            const label nGrains = -1
+            const label nGrains = -1,
+            const bool avx2 = false
         );
 
         //- The drift of the grains moved (prescribed motion)
