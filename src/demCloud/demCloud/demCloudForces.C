@@ -28,12 +28,15 @@ Description
     One function (contactLoops) holds both loops, so that the grain
     arrays are set up once. With contactBlocks (default true) and the law
     hertzMindlin + history + sjkr, none or cementedBond (healed none or
-    sjkr) + no rolling, the grain-grain
-    loop lists the touching pairs of a chunk of 64 list pairs and
-    evaluates them two at a time (hertzHistoryBlock: the same operations
-    per lane, so the same numbers as the composed kernel), adding the
-    forces in the pairs' order; any other law, or contactBlocks false, is
-    the plain loop of the composed kernel.
+    sjkr) + no rolling, the grain-grain loop (contactBlockLoop) lists the
+    touching pairs of a chunk of 64 list pairs and evaluates them two at a
+    time (SSE2) or, with contactSimd avx2 (auto: where the processor has
+    it), four at a time (contactBlocksAvx2, compiled for target "avx2"
+    without FMA): hertzHistoryBlockLanes, the same operations per lane, so
+    the same numbers as the composed kernel at either width; the forces
+    are added in the pairs' order. Any other law, or contactBlocks false,
+    is the plain loop of the composed kernel (pairContact). Over 500
+    lines: the loops are templates of the kernel instantiated here.
 
 \*---------------------------------------------------------------------------*/
 
