@@ -106,8 +106,9 @@ void Foam::dividedVoidFraction::cellShares
     // Each part's point is first looked for in the cell that held it at
     // the last location (one point-in-cell test: grains move a small part
     // of a cell per CFD step; callgrind, moving step of efaErosion: 95 ->
-    // 68 M instructions per location, the rest is the tet-decomposed
-    // point-in-cell test itself, about 4,500 a point), then
+    // 68 M instructions per location, then 10.5 M with the tets' planes
+    // kept by tetPointInCell instead of polyMesh::pointInCell's 4,500
+    // instructions a test), then
     // from the cell of the last part found (the parts lie within a grain
     // diameter of each other; a grain whose centre is outside the mesh,
     // e.g. just below the channel bottom, then costs one tree search, not
@@ -118,7 +119,7 @@ void Foam::dividedVoidFraction::cellShares
         const point p = x + R*unitOffsets_[parti];
         const label last = pointCells[parti];
         const label celli =
-            (last >= 0 && mesh_.pointInCell(p, last))
+            (last >= 0 && pointInCell_(p, last))
           ? last
           : findCellNear(p, hint);
         pointCells[parti] = celli;

@@ -31,7 +31,8 @@ Foam::voidFractionModel::voidFractionModel
 )
 :
     mesh_(mesh),
-    localBounds_(mesh.points(), false)
+    localBounds_(mesh.points(), false),
+    pointInCell_(mesh)
 {
     // The tet decomposition that pointInCell and findCell use is built on
     // first use by a parallel exchange: build it here, on every processor
@@ -53,7 +54,7 @@ Foam::label Foam::voidFractionModel::findCellNear
 {
     if (hint >= 0)
     {
-        if (mesh_.pointInCell(p, hint))
+        if (pointInCell_(p, hint))
         {
             return hint;
         }
@@ -61,7 +62,7 @@ Foam::label Foam::voidFractionModel::findCellNear
         // nearly always in the centre's cell or a face neighbour
         for (const label nbr : mesh_.cellCells()[hint])
         {
-            if (mesh_.pointInCell(p, nbr))
+            if (pointInCell_(p, nbr))
             {
                 return nbr;
             }

@@ -41,6 +41,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "DynamicList.H"
+#include "tetPointInCell.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,6 +67,10 @@ protected:
         //  grain in the domain, and the processor without grains paid
         //  2.7 times the serial search)
         const boundBox localBounds_;
+
+        //- polyMesh::pointInCell with the cells' tets kept (the same
+        //  answers; a tenth of the instructions)
+        const tetPointInCell pointInCell_;
 
 
 public:
