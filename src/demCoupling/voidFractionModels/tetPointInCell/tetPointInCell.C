@@ -31,6 +31,8 @@ void Foam::tetPointInCell::build(const label celli) const
     start_[celli] = tets_.size();
     const point& a = mesh_.cellCentres()[celli];
     scalar radius = GREAT;
+    scalar minHeight = GREAT;
+    boundBox bb(a, a);
     for (const label facei : mesh_.cells()[celli])
     {
         const face& f = mesh_.faces()[facei];
@@ -51,10 +53,24 @@ void Foam::tetPointInCell::build(const label celli) const
             tets_.append(t);
             // the centre's distance inside the tet's outer face plane
             radius = min(radius, -((a - t.b) & t.na));
+            // the heights of the tet (of each point over its opposite
+            // face) and its box
+            minHeight = min(minHeight, mag((tet.a() - t.b) & t.na));
+            minHeight = min(minHeight, mag((tet.b() - t.c) & t.nb));
+            minHeight = min(minHeight, mag((tet.c() - t.b) & t.nc));
+            minHeight = min(minHeight, mag((tet.d() - t.b) & t.nd));
+            bb.add(tet.b());
+            bb.add(tet.c());
+            bb.add(tet.d());
         }
     }
     size_[celli] = tets_.size() - start_[celli];
     centre_[celli] = a;
+    // (a degenerate tet: no outside test)
+    const scalar margin =
+        minHeight > SMALL ? 12*SMALL*cmptMax(bb.span())/minHeight : GREAT;
+    bounds_[celli] =
+        boundBox(bb.min() - margin*vector::one, bb.max() + margin*vector::one);
     radiusSqr_[celli] =
         (size_[celli] && radius > 0) ? sqr((1 - 1e-6)*radius) : 0;
 }
@@ -69,6 +85,10 @@ bool Foam::tetPointInCell::test(const point& p, const label celli) const
     if (magSqr(p - centre_[celli]) < radiusSqr_[celli])
     {
         return true;
+    }
+    if (!bounds_[celli].contains(p))
+    {
+        return false;
     }
     const tetPlanes* t = tets_.cdata() + start_[celli];
     const tetPlanes* end = t + size_[celli];
@@ -98,6 +118,7 @@ Foam::tetPointInCell::tetPointInCell(const polyMesh& mesh)
     mesh_(mesh),
     centre_(mesh.nCells(), Zero),
     radiusSqr_(mesh.nCells(), Zero),
+    bounds_(mesh.nCells()),
     start_(mesh.nCells(), -1),
     size_(mesh.nCells(), 0),
     tets_()

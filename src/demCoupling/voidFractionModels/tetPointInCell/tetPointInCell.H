@@ -43,6 +43,15 @@ Description
     too. (A cell with a tet whose outer plane does not keep the centre
     in has no sphere.)
 
+    A point outside the box of the cell's tets by more than a margin m is
+    out: written in the barycentric coordinates b_j of a tet of heights
+    h_j, a point further than m beyond the box of width W in one
+    direction has some b_j < -m/(3 W) (the coordinates sum to 1, at most
+    three are negative), so it is more than h_j m/(3 W) outside face j;
+    with m = 12 SMALL W/h_min (h_min the smallest height of the cell's
+    tets) that is 4 SMALL, beyond tetrahedron::inside's tolerance and
+    round-off (under 1e-15 m for points within metres), for every tet.
+
     The mesh must not move or change (the coupled solver's mesh is
     static). DebugSwitches tetPointInCell 1 compares every answer with
     polyMesh::pointInCell (FatalError on a difference).
@@ -57,6 +66,7 @@ SourceFiles
 
 #include "polyMesh.H"
 #include "DynamicList.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,6 +102,10 @@ class tetPointInCell
 
         //- Per cell, the square of its inner sphere's radius (0: none)
         mutable scalarField radiusSqr_;
+
+        //- Per cell, the box of its tets grown by the margin of the
+        //  outside test
+        mutable List<boundBox> bounds_;
 
         //- Per cell, the index of its first tet in tets_ (-1: not built)
         mutable labelList start_;
