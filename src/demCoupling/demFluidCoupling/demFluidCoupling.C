@@ -552,7 +552,8 @@ Foam::demFluidCoupling::demFluidCoupling
     demTime_(0),
     couplingTime_(0),
     demTimeTotal_(0),
-    couplingTimeTotal_(0)
+    couplingTimeTotal_(0),
+    waitTime_(0)
 {
     // The laminar viscosity of the fluid (Newtonian transportProperties)
     const scalar nu =
@@ -683,6 +684,15 @@ void Foam::demFluidCoupling::evolve()
     demTime_ = double(timer.elapsed());
     timer.update();
 
+    // (parallel: the wait for the slowest processor's DEM, timed apart; it
+    // was in the coupling's time at its first collective)
+    waitTime_ = 0;
+    if (Pstream::parRun())
+    {
+        (void)returnReduce(label(0), sumOp<label>());
+        waitTime_ = double(timer.elapsed());
+    }
+
     // the exchange with the shares of the start of the step, then the new
     // positions for alpha and the next forces
     exchangeMomentum(isFrozen);
@@ -704,6 +714,14 @@ void Foam::demFluidCoupling::evolve()
 void Foam::demFluidCoupling::updateGrainForces()
 {
     clockValue timer(true);
+
+    // (parallel: the wait for the slowest processor's fluid step, timed
+    // apart; it was in the coupling's time at its first exchange)
+    if (Pstream::parRun())
+    {
+        (void)returnReduce(label(0), sumOp<label>());
+        waitTime_ += double(timer.elapsed());
+    }
 
     const label n = cloud_.size();
     const UList<scalar>& d = cloud_.diameter();
@@ -982,7 +1000,13 @@ void Foam::demFluidCoupling::report(Ostream& os, const scalar fluidTime) const
     }
     os  << nl
         << "wall time: fluid " << fluidTime << " s, DEM " << demTime_
-        << " s, coupling " << couplingTime_ << " s (totals DEM "
+        << " s, coupling " << couplingTime_ << " s";
+    if (Pstream::parRun())
+    {
+        os  << " (of which waiting for the other processors " << waitTime_
+            << " s)";
+    }
+    os  << " (totals DEM "
         << demTimeTotal_ << " s, coupling " << couplingTimeTotal_ << " s)"
         << endl;
 }

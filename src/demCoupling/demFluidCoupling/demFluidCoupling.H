@@ -247,6 +247,12 @@ class demFluidCoupling
         scalar demTimeTotal_;
         scalar couplingTimeTotal_;
 
+        //- The part of couplingTime_ this processor waited for the others
+        //  (parallel runs: at a barrier after the DEM, for the slowest
+        //  processor's DEM, and at one before the grain forces, for the
+        //  slowest processor's fluid step)
+        scalar waitTime_;
+
 
     // Private Member Functions
 
