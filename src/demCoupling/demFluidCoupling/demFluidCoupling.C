@@ -75,6 +75,41 @@ struct minOwnerPlusShare
     }
 };
 
+//- The search hints of the last location (per grain: a label, or a block
+//  of nPerGrain labels) moved to the grains' present order: a decomposed
+//  cloud reorders its owned grains and ghosts at every list rebuild, and a
+//  hint left at a position now held by another grain sends each of its
+//  points to the mesh's tree search (rank 0 of the full-size bench: 0.07 s
+//  more coupling per CFD step after each rebuild). Hints only: every cell
+//  found is checked to hold its point, so the cells found are the same
+void reorderHints
+(
+    const Foam::labelUList& oldIds,
+    const Foam::labelUList& newIds,
+    const Foam::label nPerGrain,
+    Foam::labelList& hints
+)
+{
+    Foam::Map<Foam::label> oldIndex(2*oldIds.size());
+    forAll(oldIds, j)
+    {
+        oldIndex.insert(oldIds[j], j);
+    }
+    Foam::labelList reordered(newIds.size()*nPerGrain, -1);
+    forAll(newIds, i)
+    {
+        const auto iter = oldIndex.cfind(newIds[i]);
+        if (iter.found() && (iter.val() + 1)*nPerGrain <= hints.size())
+        {
+            for (Foam::label k = 0; k < nPerGrain; ++k)
+            {
+                reordered[i*nPerGrain + k] = hints[iter.val()*nPerGrain + k];
+            }
+        }
+    }
+    hints.transfer(reordered);
+}
+
 } // End anonymous namespace
 
 
@@ -135,7 +170,16 @@ void Foam::demFluidCoupling::locateGrains()
     const UList<scalar>& d = cloud_.diameter();
     const boundBox& bb = voidFraction_->localBounds();
 
-    locatedOrigId_ = cloud_.origId();
+    const label nPoints = voidFraction_->nPoints();
+    const labelUList& origId = cloud_.origId();
+    if (locatedOrigId_.size() && locatedOrigId_ != origId)
+    {
+        reorderHints(locatedOrigId_, origId, 1, centreCell_);
+        reorderHints(locatedOrigId_, origId, 1, shareHint_);
+        reorderHints(locatedOrigId_, origId, nPoints, pointCells_);
+    }
+
+    locatedOrigId_ = origId;
     locatedPosition_ = x;
     locatedDiameter_ = d;
 
@@ -149,7 +193,6 @@ void Foam::demFluidCoupling::locateGrains()
         shareHint_.setSize(n);
         shareHint_ = -1;
     }
-    const label nPoints = voidFraction_->nPoints();
     if (pointCells_.size() != n*nPoints)
     {
         // (grains removed: the memory of the others is shifted; it is a
