@@ -75,19 +75,15 @@ struct minOwnerPlusShare
     }
 };
 
-//- The search hints of the last location (per grain: a label, or a block
-//  of nPerGrain labels) moved to the grains' present order: a decomposed
-//  cloud reorders its owned grains and ghosts at every list rebuild, and a
-//  hint left at a position now held by another grain sends each of its
-//  points to the mesh's tree search (rank 0 of the full-size bench: 0.07 s
-//  more coupling per CFD step after each rebuild). Hints only: every cell
-//  found is checked to hold its point, so the cells found are the same
-void reorderHints
+//- For each grain of newIds, its index in oldIds (-1: not there). A
+//  decomposed cloud reorders its owned grains and ghosts at every list
+//  rebuild, and a search hint left at a position now held by another grain
+//  sends each of its points to the mesh's tree search (rank 0 of the
+//  full-size bench: 0.07 s more coupling per CFD step after each rebuild)
+Foam::labelList previousIndex
 (
     const Foam::labelUList& oldIds,
-    const Foam::labelUList& newIds,
-    const Foam::label nPerGrain,
-    Foam::labelList& hints
+    const Foam::labelUList& newIds
 )
 {
     Foam::Map<Foam::label> oldIndex(2*oldIds.size());
@@ -95,19 +91,47 @@ void reorderHints
     {
         oldIndex.insert(oldIds[j], j);
     }
-    Foam::labelList reordered(newIds.size()*nPerGrain, -1);
+    Foam::labelList from(newIds.size(), -1);
     forAll(newIds, i)
     {
-        const auto iter = oldIndex.cfind(newIds[i]);
-        if (iter.found() && (iter.val() + 1)*nPerGrain <= hints.size())
+        from[i] = oldIndex.lookup(newIds[i], -1);
+    }
+    return from;
+}
+
+//- The hints (nPerGrain labels per grain) moved to the grains' present
+//  order. Hints only: every cell found is checked to hold its point, so
+//  the cells found are the same
+void reorderHints
+(
+    const Foam::labelUList& from,
+    const Foam::label nPerGrain,
+    Foam::labelList& hints
+)
+{
+    Foam::labelList reordered(from.size()*nPerGrain, -1);
+    forAll(from, i)
+    {
+        const Foam::label j = from[i];
+        if (j >= 0 && (j + 1)*nPerGrain <= hints.size())
         {
             for (Foam::label k = 0; k < nPerGrain; ++k)
             {
-                reordered[i*nPerGrain + k] = hints[iter.val()*nPerGrain + k];
+                reordered[i*nPerGrain + k] = hints[j*nPerGrain + k];
             }
         }
     }
     hints.transfer(reordered);
+}
+
+//- The grains of the whole cloud (a decomposed cloud holds its slab's and
+//  ghosts)
+Foam::label wholeCloudSize(const Foam::demCloud& cloud)
+{
+    return
+        cloud.decomposed()
+      ? Foam::returnReduce(cloud.nOwned(), Foam::sumOp<Foam::label>())
+      : cloud.size();
 }
 
 } // End anonymous namespace
@@ -174,9 +198,10 @@ void Foam::demFluidCoupling::locateGrains()
     const labelUList& origId = cloud_.origId();
     if (locatedOrigId_.size() && locatedOrigId_ != origId)
     {
-        reorderHints(locatedOrigId_, origId, 1, centreCell_);
-        reorderHints(locatedOrigId_, origId, 1, shareHint_);
-        reorderHints(locatedOrigId_, origId, nPoints, pointCells_);
+        const labelList from(previousIndex(locatedOrigId_, origId));
+        reorderHints(from, 1, centreCell_);
+        reorderHints(from, 1, shareHint_);
+        reorderHints(from, nPoints, pointCells_);
     }
 
     locatedOrigId_ = origId;
@@ -681,13 +706,8 @@ Foam::demFluidCoupling::demFluidCoupling
         nearBedForcing_->restart(mesh.time().value(), mesh.time().timeIndex());
     }
 
-    // The grains of the whole cloud (a decomposed cloud holds its slab's
-    // and ghosts)
-    const label nGrains =
-        cloud_.decomposed()
-      ? returnReduce(cloud_.nOwned(), sumOp<label>())
-      : cloud_.size();
-    Info<< "demFluidCoupling: " << nGrains << " grains, "
+    nGrains_ = wholeCloudSize(cloud_);
+    Info<< "demFluidCoupling: " << nGrains_ << " grains, "
         << nSubSteps_ << " DEM steps of " << demStep << " s per CFD step, "
         << "void fraction " << voidFraction_->type()
         << ", forces " << modelNames
@@ -695,10 +715,6 @@ Foam::demFluidCoupling::demFluidCoupling
         << ", near-bed forcing " << nearBedForcing_->type()
         << ", frozen until " << frozenUntil_ << " s" << endl;
 
-    nGrains_ =
-        cloud_.decomposed()
-      ? returnReduce(cloud_.nOwned(), sumOp<label>())
-      : cloud_.size();
     locateGrains();
     updateVoidFraction();
     particleForce_ = dimensionedVector(particleForce_.dimensions(), Zero);
@@ -743,10 +759,7 @@ void Foam::demFluidCoupling::evolve()
     updateVoidFraction();
 
     // (the grains over the processors: a decomposed cloud's owned ones)
-    nGrains_ =
-        cloud_.decomposed()
-      ? returnReduce(cloud_.nOwned(), sumOp<label>())
-      : cloud_.size();
+    nGrains_ = wholeCloudSize(cloud_);
 
     couplingTime_ = double(timer.elapsed());
     demTimeTotal_ += demTime_;
