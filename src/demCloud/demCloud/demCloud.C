@@ -505,17 +505,19 @@ Foam::label Foam::demCloud::cement()
                 omega_[i], omega_[j], mass_[i], mass_[j]
             )
         );
+        contactHistory h(neighbours_.history(p));
         if
         (
             model.cement
             (
                 law_.materials().pair(material_[i], material_[j]),
-                g, id_[i], id_[j], p.history
+                g, id_[i], id_[j], h
             )
         )
         {
             ++nBonds;
         }
+        neighbours_.setHistory(p, h);
     }
     Info<< "demCloud " << name_ << ": cemented " << nBonds << " contacts"
         << endl;

@@ -186,8 +186,12 @@ public:
 
     // Public Data Types
 
-        //- A particle pair of the neighbour list with its history
+        //- A particle pair of the neighbour list with the hot part of its
+        //  history (the rest: neighbourList's cold store, pairHistory)
         typedef neighbourList::pairEntry pairEntry;
+
+        //- A particle pair with its whole history
+        typedef neighbourList::pairHistory pairHistory;
 
         //- A particle-wall element pair with its history
         typedef neighbourList::wallEntry wallEntry;
@@ -649,6 +653,12 @@ public:
 
             //- The pair list (tests, diagnostics)
             const UList<pairEntry>& pairs() const { return pairs_; }
+
+            //- The whole history of a pair of the list
+            contactHistory pairHistoryOf(const pairEntry& p) const
+            {
+                return neighbours_.history(p);
+            }
 
 
         // Coupling

@@ -39,15 +39,21 @@ void Foam::demCloud::writeBondState(const word& instance) const
     }
 
     DynamicList<label> ids;
-    DynamicList<const contactHistory*> hist;
+    DynamicList<contactHistory> full;
     for (const pairEntry& p : pairs_)
     {
-        if (model.hasContactState(p.history))
+        const contactHistory h(neighbours_.history(p));
+        if (model.hasContactState(h))
         {
             ids.append(id_[p.i]);
             ids.append(id_[p.j]);
-            hist.append(&p.history);
+            full.append(h);
         }
+    }
+    DynamicList<const contactHistory*> hist(full.size());
+    for (const contactHistory& h : full)
+    {
+        hist.append(&h);
     }
 
     const IOobject io
@@ -115,7 +121,10 @@ void Foam::demCloud::readBondState(const word& instance)
         const auto it = std::lower_bound(id_.begin(), id_.end(), id);
         return (it != id_.end() && *it == id) ? label(it - id_.begin()) : -1;
     };
+    // The whole histories of the listed pairs, read into, stored back
     List<contactHistory*> hist(n, nullptr);
+    List<contactHistory> full(n);
+    labelList pairOf(n, -1);
     for (label s = 0; s < n; ++s)
     {
         pairEntry key;
@@ -131,10 +140,19 @@ void Foam::demCloud::readBondState(const word& instance)
         );
         if (it != pairs_.end() && it->i == key.i && it->j == key.j)
         {
-            hist[s] = &it->history;
+            pairOf[s] = label(it - pairs_.begin());
+            full[s] = neighbours_.history(*it);
+            hist[s] = &full[s];
         }
     }
     const label nSet = model.readContactState(dict, hist);
+    for (label s = 0; s < n; ++s)
+    {
+        if (pairOf[s] >= 0)
+        {
+            neighbours_.setHistory(pairs_[pairOf[s]], full[s]);
+        }
+    }
     Info<< "demCloud " << name_ << ": read the " << stateName << " of "
         << nSet << " of " << n << " contacts" << endl;
 }

@@ -156,7 +156,7 @@ void Foam::demCloud::redistribute(const bool initial)
     const label nOwn = nOwned_;
 
     // The histories keyed by the ids
-    DynamicList<pairEntry> oldPairs;
+    DynamicList<pairHistory> oldPairs;
     DynamicList<wallEntry> oldWalls;
     neighbours_.keyedLists(id_, oldPairs, oldWalls);
 
@@ -208,7 +208,7 @@ void Foam::demCloud::redistribute(const bool initial)
         if (Pstream::parRun())
         {
             List<List<char>> rawP(nProcs), rawW(nProcs);
-            rawP[me].setSize(label(oldPairs.size()*sizeof(pairEntry)));
+            rawP[me].setSize(label(oldPairs.size()*sizeof(pairHistory)));
             rawW[me].setSize(label(oldWalls.size()*sizeof(wallEntry)));
             if (oldPairs.size())
             {
@@ -234,7 +234,7 @@ void Foam::demCloud::redistribute(const bool initial)
             oldWalls.clear();
             for (label q = 0; q < nProcs; ++q)
             {
-                const label np = rawP[q].size()/label(sizeof(pairEntry));
+                const label np = rawP[q].size()/label(sizeof(pairHistory));
                 const label n0 = oldPairs.size();
                 oldPairs.setSize(n0 + np);
                 std::copy_n
@@ -266,11 +266,11 @@ void Foam::demCloud::redistribute(const bool initial)
                 leaving.insert(id_[i], dest[i]);
             }
         }
-        List<DynamicList<pairEntry>> selPairs(nProcs);
+        List<DynamicList<pairHistory>> selPairs(nProcs);
         List<DynamicList<wallEntry>> selWalls(nProcs);
         if (leaving.size())
         {
-            for (const pairEntry& p : oldPairs)
+            for (const pairHistory& p : oldPairs)
             {
                 const auto a = leaving.cfind(p.i);
                 const auto b = leaving.cfind(p.j);

@@ -25,7 +25,7 @@ Foam::label Foam::demCloud::nBonds() const
     label n = 0;
     for (const pairEntry& p : pairs_)
     {
-        if (p.history.bond == contactHistory::bondState::intact && p.i < nOwn)
+        if (p.bond == contactHistory::bondState::intact && p.i < nOwn)
         {
             ++n;
         }

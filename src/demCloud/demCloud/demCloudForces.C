@@ -486,18 +486,21 @@ inline void Foam::demCloud::pairContact
     vector* __restrict__ t = torque_.data();
 
     const pairConstants& q = pairConst_[k];
-    contactHistory& h = pairs_[k].history;
+    pairEntry& p = pairs_[k];
     const label i = q.i;
     const label j = q.j;
     const vector dx(x[i] - x[j]);
     const scalar r2 = magSqr(dx);
     // An intact bond is evaluated across a gap too (parallelBond;
     // the kernel decides: cohesion().bonded(), separate())
-    const bool bonded = h.bond == contactHistory::bondState::intact;
+    const bool bonded = p.bond == contactHistory::bondState::intact;
+    // The whole history (the hot part and the cold store's), stored back
+    contactHistory h(neighbours_.history(p));
     if (!bonded && r2 >= q.halfDSum*q.halfDSum)
     {
         h.resetSprings();
         kernel.cohesion().separate(h);
+        neighbours_.setHistory(p, h);
         return;
     }
 
@@ -512,6 +515,7 @@ inline void Foam::demCloud::pairContact
 
     contactForce cf;
     kernel.evaluate(*q.coeffs, g, historyDeltaT, h, cf);
+    neighbours_.setHistory(p, h);
 
     f[i] += cf.force;
     f[j] -= cf.force;
@@ -579,8 +583,8 @@ inline void Foam::demCloud::contactBlockLoop
         for (; k < kEnd; ++k)
         {
             const pairConstants& q = pc[k];
-            contactHistory& h = pe[k].history;
-            const bool intact = h.bond == contactHistory::bondState::intact;
+            const bool intact =
+                pe[k].bond == contactHistory::bondState::intact;
             if (intact && !bonds)
             {
                 bondedPair = true;
@@ -592,8 +596,11 @@ inline void Foam::demCloud::contactBlockLoop
              && magSqr(x[q.i] - x[q.j]) >= q.halfDSum*q.halfDSum
             )
             {
-                h.resetSprings();
-                kernel.cohesion().separate(h);
+                // The springs reset; separate() of a contact without an
+                // intact bond does nothing in the block laws (sjkr,
+                // noCohesion: kernelBase; cementedBond: only an intact
+                // bond breaks), so it is not called
+                neighbours_.resetSprings(pe[k]);
                 continue;
             }
             touching[nt++] = k;
@@ -647,7 +654,7 @@ inline void Foam::demCloud::contactBlockLoop
                 (
                     [&](label l)
                     {
-                        return pe[kl[l]].history.shearDisplacement[d];
+                        return pe[kl[l]].shearDisplacement[d];
                     }
                 );
             }
@@ -661,9 +668,9 @@ inline void Foam::demCloud::contactBlockLoop
             gatherLaw<Width>
             (
                 in, kernel, coeffs,
-                [pe, kl](const label l) -> const contactHistory&
+                [this, pe, kl](const label l)
                 {
-                    return pe[kl[l]].history;
+                    return neighbours_.history(pe[kl[l]]);
                 }
             );
 
@@ -674,13 +681,15 @@ inline void Foam::demCloud::contactBlockLoop
             for (label l = 0; l < nl; ++l)
             {
                 const pairConstants& q = pc[kl[l]];
-                contactHistory& h = pe[kl[l]].history;
+                pairEntry& p = pe[kl[l]];
                 if (!(out.overlap[l] > 0))
                 {
+                    contactHistory h(neighbours_.history(p));
                     const bool intact =
                         h.bond == contactHistory::bondState::intact;
                     h.resetSprings();
                     kernel.cohesion().separate(h);
+                    neighbours_.setHistory(p, h);
                     if
                     (
                         intact
@@ -697,7 +706,7 @@ inline void Foam::demCloud::contactBlockLoop
                 f[q.j] -= F;
                 t[q.i] += vector(out.TI[0][l], out.TI[1][l], out.TI[2][l]);
                 t[q.j] += vector(out.TJ[0][l], out.TJ[1][l], out.TJ[2][l]);
-                h.shearDisplacement =
+                p.shearDisplacement =
                     vector(out.xi[0][l], out.xi[1][l], out.xi[2][l]);
                 if (q.i < nOwn)
                 {

@@ -195,10 +195,16 @@ void Foam::demCloud::write(const word& inst) const
         writeField<label>(time_, instance, uniformLocal, prefix + "Bond", bonds);
     };
 
+    // The pairs with their whole histories (storage indices)
+    DynamicList<pairHistory> fullPairs(pairs_.size());
+    for (const pairEntry& p : pairs_)
+    {
+        fullPairs.append(pairHistory{p.i, p.j, neighbours_.history(p)});
+    }
     writeHistory
     (
-        pairs_,
-        [&](const pairEntry& p) { return id_[p.j]; },
+        fullPairs,
+        [&](const pairHistory& p) { return id_[p.j]; },
         "contactPairs",
         "contact"
     );

@@ -484,11 +484,12 @@ bool Foam::demCloud::readCloud(const word& instance)
             }
             if (k < pairs_.size() && pairs_[k].i == i && pairs_[k].j == j)
             {
-                contactHistory& h = pairs_[k].history;
+                contactHistory h(neighbours_.history(pairs_[k]));
                 h.shearDisplacement = shear[s];
                 h.rollingTorque = rolling[s];
                 h.bondCohesionEnergyDensity = chi[s];
                 h.bond = contactHistory::bondState(bonds[s]);
+                neighbours_.setHistory(pairs_[k], h);
             }
         }
     }

@@ -410,7 +410,8 @@ void Foam::neighbourList::build
             }
             if (k < pairs_.size() && pairs_[k].i == p.i && pairs_[k].j == p.j)
             {
-                p.history = pairs_[k].history;
+                // The hot part and the index of the cold one
+                p = pairs_[k];
                 carried[k] = 1;
             }
         }
@@ -423,7 +424,7 @@ void Foam::neighbourList::build
             if
             (
                 !carried[q]
-             && pairs_[q].history.bond == contactHistory::bondState::intact
+             && pairs_[q].bond == contactHistory::bondState::intact
              && pairs_[q].i < n && pairs_[q].j < n
             )
             {
@@ -471,6 +472,7 @@ void Foam::neighbourList::build
 
     pairs_.transfer(newPairs);
     wallPairs_.transfer(newWalls);
+    compactCold();
 
     x0_ = x;
     wallTravel0_.setSize(walls.names().size());
@@ -485,16 +487,16 @@ void Foam::neighbourList::build
 void Foam::neighbourList::keyedLists
 (
     const labelUList& key,
-    DynamicList<pairEntry>& pairs,
+    DynamicList<pairHistory>& pairs,
     DynamicList<wallEntry>& walls
 ) const
 {
     pairs.setSize(pairs_.size());
     forAll(pairs_, k)
     {
-        pairs[k] = pairs_[k];
         pairs[k].i = key[pairs_[k].i];
         pairs[k].j = key[pairs_[k].j];
+        pairs[k].history = history(pairs_[k]);
     }
     walls.setSize(wallPairs_.size());
     forAll(wallPairs_, k)
@@ -535,7 +537,7 @@ void sortUniqueByKey(Foam::DynamicList<Entry>& entries, const Key& key)
 
 void Foam::neighbourList::sortKeyed
 (
-    DynamicList<pairEntry>& pairs,
+    DynamicList<pairHistory>& pairs,
     DynamicList<wallEntry>& walls
 )
 {
@@ -544,7 +546,7 @@ void Foam::neighbourList::sortKeyed
     sortUniqueByKey
     (
         pairs,
-        [](const pairEntry& e) { return std::make_pair(e.i, e.j); }
+        [](const pairHistory& e) { return std::make_pair(e.i, e.j); }
     );
     sortUniqueByKey
     (
@@ -564,7 +566,7 @@ Foam::label Foam::neighbourList::buildDecomposed
     const scalar skin,
     const labelUList& key,
     const label nOwned,
-    const UList<pairEntry>& oldPairs,
+    const UList<pairHistory>& oldPairs,
     const UList<wallEntry>& oldWalls
 )
 {
@@ -572,6 +574,8 @@ Foam::label Foam::neighbourList::buildDecomposed
     ++nRebuilds_;
     DynamicList<pairEntry> newPairs(max(pairs_.size(), 8*n));
     DynamicList<wallEntry> newWalls(max(wallPairs_.size(), n));
+    // The histories come whole from oldPairs: a new cold store
+    cold_.clear();
 
     if (n > 0)
     {
@@ -623,7 +627,7 @@ Foam::label Foam::neighbourList::buildDecomposed
             }
             if (k < oldPairs.size() && oldPairs[k].i == a && oldPairs[k].j == b)
             {
-                p.history = oldPairs[k].history;
+                setHistory(p, oldPairs[k].history);
                 carried[k] = 1;
             }
         }
@@ -656,9 +660,10 @@ Foam::label Foam::neighbourList::buildDecomposed
             ++nLost;
             continue;
         }
-        pairEntry p = oldPairs[q];
+        pairEntry p;
         p.i = i;
         p.j = j;
+        setHistory(p, oldPairs[q].history);
         newPairs.append(p);
     }
     if (newPairs.size() > nNew)
@@ -700,6 +705,7 @@ Foam::label Foam::neighbourList::buildDecomposed
 
     pairs_.transfer(newPairs);
     wallPairs_.transfer(newWalls);
+    compactCold();
 
     x0_ = x;
     wallTravel0_.setSize(walls.names().size());
@@ -755,6 +761,40 @@ void Foam::neighbourList::flipHistory(contactHistory& h)
 }
 
 
+void Foam::neighbourList::flipHistory(pairEntry& p)
+{
+    // As flipHistory(contactHistory&), the cold part in the cold store
+    // (a pair without one gets one: -0 is not +0)
+    contactHistory h(history(p));
+    flipHistory(h);
+    setHistory(p, h);
+}
+
+
+void Foam::neighbourList::compactCold()
+{
+    // In the list's order; the entries all +0 dropped (the pair's
+    // defaults, bit for bit), those of pairs no longer listed too
+    DynamicList<coldHistory> cold(cold_.size());
+    for (pairEntry& p : pairs_)
+    {
+        if (p.cold < 0)
+        {
+            continue;
+        }
+        const contactHistory h(history(p));
+        if (coldIsZero(h))
+        {
+            p.cold = -1;
+            continue;
+        }
+        cold.append(cold_[p.cold]);
+        p.cold = cold.size() - 1;
+    }
+    cold_.transfer(cold);
+}
+
+
 void Foam::neighbourList::permute(const labelUList& oldToNew)
 {
     for (pairEntry& p : pairs_)
@@ -770,7 +810,7 @@ void Foam::neighbourList::permute(const labelUList& oldToNew)
         {
             p.i = j;
             p.j = i;
-            flipHistory(p.history);
+            flipHistory(p);
         }
     }
     std::sort
@@ -841,6 +881,7 @@ void Foam::neighbourList::compact
         }
     }
     pairs_.setSize(np);
+    compactCold();
     label nw = 0;
     forAll(wallPairs_, p)
     {

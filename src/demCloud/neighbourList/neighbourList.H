@@ -35,8 +35,23 @@ Description
     Rebuild (needRebuild): when a grain has moved, or a wall travelled,
     more than skin/2 since the last build, or after invalidate().
 
+    The pair list's history is split (issue 17: the list is streamed at
+    every step): a list entry (pairEntry, 40 bytes) holds the members the
+    contact loop reads at every step, the shear spring and the bond state,
+    and the index of its cold entry (coldHistory: the rolling torque, the
+    bond's energy density, forces and moments, 96 bytes) in a separate
+    store, or -1 when those members are all +0 (the defaults, compared bit
+    for bit, so that a -0 keeps its entry). history(p) gives the whole
+    contactHistory, setHistory(p, h) stores it (making a cold entry when
+    needed); the cold entries travel with their pairs (their index) at a
+    rebuild, a reorder and a compaction, and are stored again in the
+    list's order after a build (compactCold: the all-+0 ones dropped); the
+    exchange form with the whole history (pairHistory) carries them through
+    the decomposed cloud's keyed lists and migration.
+
 SourceFiles
     neighbourList.C
+    neighbourListI.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -65,8 +80,36 @@ public:
 
     // Public Data Types
 
-        //- A grain pair with its history
+        //- A grain pair of the list with the part of its contact history
+        //  the contact loop reads at every step (the shear spring, the
+        //  bond state: 40 bytes); the rest of the history (rolling torque,
+        //  bond energy density, parallel-bond forces and moments) in the
+        //  list's cold store, cold its index there, -1: all those members
+        //  are +0 (contactHistory's defaults, bit for bit)
         struct pairEntry
+        {
+            label i;
+            label j;
+            vector shearDisplacement{Zero};
+            contactHistory::bondState bond{contactHistory::bondState::none};
+            label cold{-1};
+        };
+
+        //- The members of contactHistory that are not in pairEntry
+        struct coldHistory
+        {
+            vector rollingTorque;
+            scalar bondCohesionEnergyDensity;
+            vector bondShearForce;
+            vector bondBendingMoment;
+            scalar bondNormalForce;
+            scalar bondTwistingMoment;
+        };
+
+        //- A grain pair with its whole history: the lists' exchange form
+        //  (keyedLists, sortKeyed, buildDecomposed's old pairs, the
+        //  decomposed cloud's migration)
+        struct pairHistory
         {
             label i;
             label j;
@@ -89,6 +132,9 @@ private:
         //- The grain pairs, ordered by (i, j)
         DynamicList<pairEntry> pairs_;
 
+        //- The cold part of the pairs' histories (pairEntry::cold)
+        DynamicList<coldHistory> cold_;
+
         //- The grain-wall pairs, ordered by (i, w)
         DynamicList<wallEntry> wallPairs_;
 
@@ -110,6 +156,16 @@ private:
 
 
     // Private Member Functions
+
+        //- Is the cold part of h all +0 (bit for bit: -0 is not)?
+        static inline bool coldIsZero(const contactHistory& h);
+
+        //- The cold part of h
+        static inline coldHistory coldOf(const contactHistory& h);
+
+        //- The cold store in the list's order, one entry per pair that
+        //  has one that is not all +0 (after a build or compaction)
+        void compactCold();
 
         //- The grain pairs closer than R_i + R_j + skin (linked cells), for
         //  each grain i in storage order its partners j in ascending
@@ -162,6 +218,19 @@ public:
         DynamicList<pairEntry>& pairs() { return pairs_; }
         const DynamicList<pairEntry>& pairs() const { return pairs_; }
 
+        //- The whole history of a pair of the list
+        inline contactHistory history(const pairEntry& p) const;
+
+        //- Set the whole history of a pair of the list (a cold entry made
+        //  when the cold part is not all +0 and the pair has none)
+        inline void setHistory(pairEntry& p, const contactHistory& h);
+
+        //- Forget a pair's springs (contactHistory::resetSprings)
+        inline void resetSprings(pairEntry& p);
+
+        //- The number of cold entries
+        label nCold() const { return cold_.size(); }
+
         //- The grain-wall pairs
         DynamicList<wallEntry>& wallPairs() { return wallPairs_; }
         const DynamicList<wallEntry>& wallPairs() const { return wallPairs_; }
@@ -206,7 +275,7 @@ public:
             const scalar skin,
             const labelUList& key,
             const label nOwned,
-            const UList<pairEntry>& oldPairs,
+            const UList<pairHistory>& oldPairs,
             const UList<wallEntry>& oldWalls
         );
 
@@ -214,14 +283,14 @@ public:
         void keyedLists
         (
             const labelUList& key,
-            DynamicList<pairEntry>& pairs,
+            DynamicList<pairHistory>& pairs,
             DynamicList<wallEntry>& walls
         ) const;
 
         //- Sort keyed lists by key, one entry per key
         static void sortKeyed
         (
-            DynamicList<pairEntry>& pairs,
+            DynamicList<pairHistory>& pairs,
             DynamicList<wallEntry>& walls
         );
 
@@ -249,6 +318,10 @@ public:
         //  density and the bond state are the pair's
         static void flipHistory(contactHistory& h);
 
+        //- The same of a pair of the list (a pair without a cold entry
+        //  gets one: its zero vectors become -0, as flipHistory's)
+        void flipHistory(pairEntry& p);
+
         //- After the storage's compaction from n grains: drop the pairs
         //  of removed grains, renumber the others (oldToNew, -1: removed;
         //  monotone, so the order is kept)
@@ -259,6 +332,10 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "neighbourListI.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -127,7 +127,7 @@ void Foam::timeStepCheck::check
     label nBonded = 0;
     for (const pairEntry& p : pairs)
     {
-        if (p.history.bond != contactHistory::bondState::intact)
+        if (p.bond != contactHistory::bondState::intact)
         {
             continue;
         }

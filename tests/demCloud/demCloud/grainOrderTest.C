@@ -23,6 +23,7 @@ Description
 #include "scratchTime.H"
 #include "Time.H"
 #include "IStringStream.H"
+#include "../neighbourList/pairHistoryTestFunctions.H"
 #include <sstream>
 
 #undef Log
@@ -143,10 +144,11 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
         scalar shear = 0, rolling = 0, bondShear = 0, bending = 0;
         for (const auto& p : cloud.pairs())
         {
-            shear = max(shear, mag(p.history.shearDisplacement));
-            rolling = max(rolling, mag(p.history.rollingTorque));
-            bondShear = max(bondShear, mag(p.history.bondShearForce));
-            bending = max(bending, mag(p.history.bondBendingMoment));
+            const contactHistory h(cloud.pairHistoryOf(p));
+            shear = max(shear, mag(h.shearDisplacement));
+            rolling = max(rolling, mag(h.rollingTorque));
+            bondShear = max(bondShear, mag(h.bondShearForce));
+            bending = max(bending, mag(h.bondBendingMoment));
         }
         ASSERT_GT(shear, 0);
         ASSERT_GT(rolling, 0);
@@ -218,6 +220,76 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
     forAll(xSorted, i)
     {
         maxDx = max(maxDx, mag(again.position()[i] - xSorted[i]));
+    }
+    EXPECT_EQ(maxDx, 0);
+}
+
+
+// The contact histories through a restart (grain I/O: uniform/contact*
+// and the parallel bonds' state): the bonded, loaded cube of
+// sortedCloudContinuesTheRun after 2000 steps, written and read back
+// (grainOrder none: the same storage order): every pair of the read
+// cloud has, bit for bit, every member of the whole history of the
+// writer's pair (neighbourList's hot part and cold store), and the read
+// cloud continues bit for bit. Shown to fail: with the rolling torque
+// not stored back by demCloudRead.C's history assignment.
+// Running time: 0.1 s.
+TEST(grainOrder, restartCarriesEveryHistoryMember)
+{
+    Time& runTime = testClouds::scratchTime("grainOrderUnit", "restart");
+    DynamicList<contactHistory> hRef;
+    DynamicList<label> iRef, jRef;
+    vectorField xRef;
+    {
+        demCloud cloud(runTime, nullptr, orderDict("none"));
+        for (label k = 0; k < N; ++k)
+        {
+            const label s = (23*k) % N;
+            cloud.addParticle
+            (
+                (d - 1e-12)
+               *vector(s % nSide, (s/nSide) % nSide, s/(nSide*nSide)),
+                d, rho
+            );
+        }
+        ASSERT_EQ(cloud.cement(), 3*nSide*nSide*(nSide - 1));
+        load(cloud);
+        cloud.evolve(2000);
+        cloud.write("1");
+        for (const auto& p : cloud.pairs())
+        {
+            iRef.append(p.i);
+            jRef.append(p.j);
+            hRef.append(cloud.pairHistoryOf(p));
+        }
+        load(cloud);
+        cloud.evolve(500);
+        xRef = cloud.position();
+    }
+    runTime.setTime(instant(1, "1"), 0);
+    demCloud read(runTime, nullptr, orderDict("none"));
+    ASSERT_EQ(read.pairs().size(), hRef.size());
+    label nBad = 0, nRolling = 0, nBond = 0;
+    forAll(hRef, k)
+    {
+        const auto& p = read.pairs()[k];
+        ASSERT_EQ(p.i, iRef[k]);
+        ASSERT_EQ(p.j, jRef[k]);
+        const contactHistory h(read.pairHistoryOf(p));
+        nBad += !sameHistory(h, hRef[k]);
+        nRolling += mag(hRef[k].rollingTorque) > 0;
+        nBond += mag(hRef[k].bondBendingMoment) > 0;
+    }
+    EXPECT_EQ(nBad, 0);
+    // The test has rolling torques and bond moments to carry
+    EXPECT_GT(nRolling, 50);
+    EXPECT_GT(nBond, 50);
+    load(read);
+    read.evolve(500);
+    scalar maxDx = 0;
+    forAll(xRef, i)
+    {
+        maxDx = max(maxDx, mag(read.position()[i] - xRef[i]));
     }
     EXPECT_EQ(maxDx, 0);
 }

@@ -357,7 +357,7 @@ TEST(parallelBondCloud, vibratingPairKeepsItsEnergy)
 
     auto energy = [&]()
     {
-        const contactHistory& h = cloud.pairs()[0].history;
+        const contactHistory h(cloud.pairHistoryOf(cloud.pairs()[0]));
         const scalar dn =
             d - mag(cloud.position()[1] - cloud.position()[0]);
         return
@@ -380,7 +380,7 @@ TEST(parallelBondCloud, vibratingPairKeepsItsEnergy)
     {
         cloud.evolve(1);
         maxDev = max(maxDev, mag(energy() - E0)/E0);
-        const scalar Fn = cloud.pairs()[0].history.bondNormalForce;
+        const scalar Fn = cloud.pairHistoryOf(cloud.pairs()[0]).bondNormalForce;
         if (step > 1 && FnOld < 0 && Fn >= 0)
         {
             const scalar t = cloud.time() - cloud.deltaT()*Fn/(Fn - FnOld);
@@ -558,7 +558,7 @@ TEST(parallelBondCloud, bondTimeStepLimit)
         for (label step = 0; step < 200; ++step)
         {
             cloud.evolve(1);
-            const contactHistory& h = cloud.pairs()[0].history;
+            const contactHistory h(cloud.pairHistoryOf(cloud.pairs()[0]));
             const scalar E =
                 cloud.kineticEnergy()
               + sqr(h.bondNormalForce)/(2*kn*A)
@@ -633,7 +633,7 @@ TEST(parallelBondCloud, restartEquivalence)
         xRef = cloud.position();
         wRef = cloud.omega();
         ASSERT_EQ(cloud.nBonds(), N - 1);
-        ASSERT_GT(mag(cloud.pairs()[0].history.bondBendingMoment), 0);
+        ASSERT_GT(mag(cloud.pairHistoryOf(cloud.pairs()[0]).bondBendingMoment), 0);
     }
     runTime.setTime(instant(1, "1"), 0);
     demCloud restarted(runTime, nullptr, dict);

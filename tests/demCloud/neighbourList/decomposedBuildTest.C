@@ -28,6 +28,7 @@ Description
 #include "demGrains.H"
 #include "contactMaterials.H"
 #include "neighbourListTestMaterials.H"
+#include "pairHistoryTestFunctions.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
 #include "Random.H"
@@ -94,11 +95,11 @@ TEST(neighbourList, buildDecomposedIsTheSerialListOfTheOwnedGrains)
     }
     ASSERT_GT(brute.size(), 200);
 
-    // A history on every pair, a function of the pair (exact in binary)
+    // A history on every pair, a function of the pair (exact in binary):
+    // every member, the cold ones (neighbourList's cold store) too
     for (neighbourList::pairEntry& p : serial.pairs())
     {
-        p.history.shearDisplacement = vector(p.i, p.j, 0.25);
-        p.history.bond = contactHistory::bondState::intact;
+        serial.setHistory(p, pairTestHistory(p.i, p.j));
     }
 
     // This processor owns the grains with x < 3 mm; the others with
@@ -133,7 +134,7 @@ TEST(neighbourList, buildDecomposedIsTheSerialListOfTheOwnedGrains)
         key[l] = order[l];
     }
 
-    DynamicList<neighbourList::pairEntry> oldPairs;
+    DynamicList<neighbourList::pairHistory> oldPairs;
     DynamicList<neighbourList::wallEntry> oldWalls;
     serial.keyedLists(identity(n), oldPairs, oldWalls);
     neighbourList::sortKeyed(oldPairs, oldWalls);
@@ -165,12 +166,14 @@ TEST(neighbourList, buildDecomposedIsTheSerialListOfTheOwnedGrains)
         const neighbourList::pairEntry& p = dec.pairs()[k];
         ASSERT_EQ(key[p.i], expected[k][0]) << "pair " << k;
         ASSERT_EQ(key[p.j], expected[k][1]) << "pair " << k;
-        EXPECT_EQ
+        EXPECT_TRUE
         (
-            p.history.shearDisplacement,
-            vector(expected[k][0], expected[k][1], 0.25)
-        );
-        EXPECT_TRUE(p.history.bond == contactHistory::bondState::intact);
+            sameHistory
+            (
+                dec.history(p),
+                pairTestHistory(expected[k][0], expected[k][1])
+            )
+        ) << "pair " << k;
     }
 }
 

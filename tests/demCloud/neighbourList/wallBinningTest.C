@@ -312,7 +312,7 @@ TEST(neighbourList, binnedWallSearchIsTheBruteForceList)
             dec.buildDecomposed
             (
                 x, d, frozen, labelList(), walls, skin, identity(n), nOwned,
-                List<neighbourList::pairEntry>(), List<neighbourList::wallEntry>()
+                List<neighbourList::pairHistory>(), List<neighbourList::wallEntry>()
             );
             compare
             (

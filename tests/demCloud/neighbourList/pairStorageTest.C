@@ -1,0 +1,266 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | efaDemFoam: CFD-DEM of the Erosion Function
+   \\    /   O peration     | Apparatus, built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of efaDemFoam, distributed under the terms of the GNU
+    General Public License version 3 or later (see LICENSE), as OpenFOAM.
+
+Description
+    The pair list's split history storage (neighbourList::pairEntry, the
+    hot part, and the cold store): every member of contactHistory, bonded
+    pairs and not, travels with its pair through a rebuild (grains moved:
+    pairs leave and enter the list; intact bonds stay beyond the skin), a
+    reorder (permute: a pair turned round gets flipHistory's history, -0
+    included) and a compaction (grains removed), compared bit for bit with
+    the unsplit reference: the expected whole history of every pair
+    computed here from the (i, j) it started with and
+    neighbourList::flipHistory(contactHistory&). (buildDecomposed with the
+    same histories: decomposedBuildTest; a cloud's restart:
+    grainOrderTest.)
+
+\*---------------------------------------------------------------------------*/
+
+#include "neighbourList.H"
+#include "demWalls.H"
+#include "contactMaterials.H"
+#include "neighbourListTestMaterials.H"
+#include "pairHistoryTestFunctions.H"
+#include "Random.H"
+#include <algorithm>
+#include <map>
+
+#undef Log
+#include <gtest/gtest.h>
+
+using namespace Foam;
+
+namespace
+{
+
+using testClouds::materialsDict;
+
+typedef std::pair<label, label> pairKey;
+
+//- The whole histories of a list by (i, j), and that the list is sorted
+std::map<pairKey, contactHistory> histories(const neighbourList& list)
+{
+    std::map<pairKey, contactHistory> h;
+    pairKey last(-1, -1);
+    for (const neighbourList::pairEntry& p : list.pairs())
+    {
+        const pairKey k(p.i, p.j);
+        EXPECT_TRUE(last < k) << "list not sorted at " << p.i << " " << p.j;
+        EXPECT_LT(p.i, p.j);
+        last = k;
+        h[k] = list.history(p);
+    }
+    return h;
+}
+
+//- Every pair of the list has the expected history, bit for bit
+void expectHistories
+(
+    const neighbourList& list,
+    const std::map<pairKey, contactHistory>& expected,
+    const char* stage
+)
+{
+    const std::map<pairKey, contactHistory> h(histories(list));
+    ASSERT_EQ(h.size(), expected.size()) << stage;
+    label nBad = 0;
+    for (const auto& e : expected)
+    {
+        const auto it = h.find(e.first);
+        ASSERT_TRUE(it != h.end())
+            << stage << ": pair " << e.first.first << " " << e.first.second
+            << " missing";
+        if (!sameHistory(it->second, e.second))
+        {
+            if (nBad++ < 5)
+            {
+                ADD_FAILURE()
+                    << stage << ": pair " << e.first.first << " "
+                    << e.first.second << " has another history";
+            }
+        }
+    }
+    EXPECT_EQ(nBad, 0) << stage;
+}
+
+} // End anonymous namespace
+
+
+// Shown to fail: with the cold index not carried by build's merge (a
+// carried pair keeping only the hot part), with flipHistory(pairEntry&)
+// flipping the hot part only, and with setHistory not making a cold entry
+// for the -0 of a flipped default pair (the check is bitwise).
+// Running time: < 0.1 s.
+TEST(neighbourList, splitHistoryTravelsWithItsPairs)
+{
+    const contactMaterials mat(materialsDict());
+    const demWalls walls(dictionary::null, mat, nullptr);
+
+    // 400 grains of 0.6-0.85 mm in a 6 x 6 x 3 mm box (dense: pairs)
+    Random rnd(29);
+    const label n = 400;
+    const scalar skin = 1e-4;
+    List<vector> x(n);
+    List<scalar> d(n);
+    const List<bool> frozen(n, false);
+    forAll(x, i)
+    {
+        x[i] = vector
+        (
+            6e-3*rnd.sample01<scalar>(),
+            6e-3*rnd.sample01<scalar>(),
+            3e-3*rnd.sample01<scalar>()
+        );
+        d[i] = 0.6e-3 + 0.25e-3*rnd.sample01<scalar>();
+    }
+
+    neighbourList list;
+    list.build(x, d, frozen, labelList(), walls, skin);
+    ASSERT_GT(list.pairs().size(), 300);
+
+    // Every pair's history: bonded (every member), unbonded with a
+    // rolling torque, default (no cold entry)
+    std::map<pairKey, contactHistory> expected;
+    label nNonDefault = 0;
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        const contactHistory h(pairTestHistory(p.i, p.j));
+        list.setHistory(p, h);
+        expected[pairKey(p.i, p.j)] = h;
+        nNonDefault += ((p.i + p.j) % 3 != 2);
+    }
+    expectHistories(list, expected, "set");
+    // The split: cold entries for the non-default pairs only
+    EXPECT_EQ(list.nCold(), nNonDefault);
+    EXPECT_LT(nNonDefault, list.pairs().size());
+
+    // Rebuild with every grain moved by up to 2 skins: pairs leave and
+    // enter; a pair that stays keeps its history, a new one is default,
+    // an intact bond that left stays with its history
+    {
+        List<vector> x1(x);
+        forAll(x1, i)
+        {
+            x1[i] += 2*skin*vector
+            (
+                rnd.sample01<scalar>() - 0.5,
+                rnd.sample01<scalar>() - 0.5,
+                rnd.sample01<scalar>() - 0.5
+            );
+        }
+        neighbourList fresh;
+        fresh.build(x1, d, frozen, labelList(), walls, skin);
+        std::map<pairKey, contactHistory> next;
+        for (const neighbourList::pairEntry& p : fresh.pairs())
+        {
+            const auto it = expected.find(pairKey(p.i, p.j));
+            next[pairKey(p.i, p.j)] =
+                it != expected.end() ? it->second : contactHistory();
+        }
+        label nLeft = 0, nBondsKept = 0;
+        for (const auto& e : expected)
+        {
+            if (!next.count(e.first))
+            {
+                ++nLeft;
+                if (e.second.bond == contactHistory::bondState::intact)
+                {
+                    next[e.first] = e.second;
+                    ++nBondsKept;
+                }
+            }
+        }
+        // The test has pairs to lose, bonds to keep and new pairs
+        EXPECT_GT(nLeft, 10);
+        EXPECT_GT(nBondsKept, 3);
+        EXPECT_GT(next.size(), expected.size() - nLeft + nBondsKept);
+        list.build(x1, d, frozen, labelList(), walls, skin);
+        expectHistories(list, next, "rebuild");
+        expected = next;
+        x = x1;
+    }
+
+    // Reorder: a random permutation; a pair turned round gets the
+    // reference flipHistory of its whole history
+    {
+        labelList newToOld(identity(n));
+        for (label i = n - 1; i > 0; --i)
+        {
+            std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
+        }
+        labelList oldToNew(n);
+        forAll(newToOld, i)
+        {
+            oldToNew[newToOld[i]] = i;
+        }
+        std::map<pairKey, contactHistory> next;
+        label nFlipped = 0, nDefaultFlipped = 0;
+        for (const auto& e : expected)
+        {
+            const label a = oldToNew[e.first.first];
+            const label b = oldToNew[e.first.second];
+            contactHistory h(e.second);
+            if (a > b)
+            {
+                neighbourList::flipHistory(h);
+                ++nFlipped;
+                nDefaultFlipped += sameHistory(e.second, contactHistory());
+            }
+            next[pairKey(min(a, b), max(a, b))] = h;
+        }
+        EXPECT_GT(nFlipped, 50);
+        EXPECT_GT(nDefaultFlipped, 10);
+        list.permute(oldToNew);
+        expectHistories(list, next, "permute");
+        expected = next;
+        List<vector> x1(n);
+        List<scalar> d1(n);
+        forAll(x, i)
+        {
+            x1[oldToNew[i]] = x[i];
+            d1[oldToNew[i]] = d[i];
+        }
+        x = x1;
+        d = d1;
+        // A rebuild after the reorder (no grain moved) carries them all
+        list.build(x, d, frozen, labelList(), walls, skin);
+        expectHistories(list, expected, "rebuild after permute");
+    }
+
+    // Compaction: every seventh grain removed
+    {
+        labelList oldToNew(n, -1);
+        label nNew = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            if (i % 7)
+            {
+                oldToNew[i] = nNew++;
+            }
+        }
+        std::map<pairKey, contactHistory> next;
+        for (const auto& e : expected)
+        {
+            const label a = oldToNew[e.first.first];
+            const label b = oldToNew[e.first.second];
+            if (a >= 0 && b >= 0)
+            {
+                next[pairKey(a, b)] = e.second;
+            }
+        }
+        EXPECT_LT(next.size(), expected.size());
+        list.compact(oldToNew, nNew);
+        expectHistories(list, next, "compact");
+    }
+}
+
+
+// ************************************************************************* //
