@@ -65,6 +65,16 @@ void gridCells
 } // End anonymous namespace
 
 
+// The hot entry of the split history (32-bit labels, double scalars): the
+// two ids, the spring, the bond state and the cold index in 40 bytes
+#if WM_LABEL_SIZE == 32 && defined(WM_DP)
+static_assert
+(
+    sizeof(Foam::neighbourList::pairEntry) == 40,
+    "neighbourList::pairEntry is not 40 bytes"
+);
+#endif
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::neighbourList::neighbourList()
