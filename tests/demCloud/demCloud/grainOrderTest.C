@@ -78,6 +78,31 @@ void load(demCloud& cloud)
     }
 }
 
+//- The 4 x 4 x 4 cube of touching grains (overlap 1e-12 m), inserted in
+//  a shuffled order (lattice site 23 k mod 64)
+void addBondedCube(demCloud& cloud)
+{
+    for (label k = 0; k < N; ++k)
+    {
+        const label s = (23*k) % N;
+        const label ix = s % nSide;
+        const label iy = (s/nSide) % nSide;
+        const label iz = s/(nSide*nSide);
+        cloud.addParticle((d - 1e-12)*vector(ix, iy, iz), d, rho);
+    }
+}
+
+//- The largest distance between the points of a and b [m]
+scalar maxDistance(const UList<vector>& a, const UList<vector>& b)
+{
+    scalar dMax = 0;
+    forAll(a, i)
+    {
+        dMax = max(dMax, mag(a[i] - b[i]));
+    }
+    return dMax;
+}
+
 //- Values by origId
 template<class Type>
 List<Type> byOrigId(const demCloud& cloud, const UList<Type>& values)
@@ -118,17 +143,7 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
     label nBondsRef = 0, nContactsRef = 0;
     {
         demCloud cloud(runTime, nullptr, orderDict("none"));
-        for (label k = 0; k < N; ++k)
-        {
-            const label s = (23*k) % N;
-            const label ix = s % nSide;
-            const label iy = (s/nSide) % nSide;
-            const label iz = s/(nSide*nSide);
-            cloud.addParticle
-            (
-                (d - 1e-12)*vector(ix, iy, iz), d, rho
-            );
-        }
+        addBondedCube(cloud);
         ASSERT_EQ(cloud.cement(), 3*nSide*nSide*(nSide - 1));
         load(cloud);
         cloud.evolve(2000);
@@ -216,12 +231,7 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
     EXPECT_EQ(log.find("grains sorted"), std::string::npos) << log;
     load(again);
     again.evolve(1000);
-    scalar maxDx = 0;
-    forAll(xSorted, i)
-    {
-        maxDx = max(maxDx, mag(again.position()[i] - xSorted[i]));
-    }
-    EXPECT_EQ(maxDx, 0);
+    EXPECT_EQ(maxDistance(again.position(), xSorted), 0);
 }
 
 
@@ -242,16 +252,7 @@ TEST(grainOrder, restartCarriesEveryHistoryMember)
     vectorField xRef;
     {
         demCloud cloud(runTime, nullptr, orderDict("none"));
-        for (label k = 0; k < N; ++k)
-        {
-            const label s = (23*k) % N;
-            cloud.addParticle
-            (
-                (d - 1e-12)
-               *vector(s % nSide, (s/nSide) % nSide, s/(nSide*nSide)),
-                d, rho
-            );
-        }
+        addBondedCube(cloud);
         ASSERT_EQ(cloud.cement(), 3*nSide*nSide*(nSide - 1));
         load(cloud);
         cloud.evolve(2000);
@@ -286,12 +287,7 @@ TEST(grainOrder, restartCarriesEveryHistoryMember)
     EXPECT_GT(nBond, 50);
     load(read);
     read.evolve(500);
-    scalar maxDx = 0;
-    forAll(xRef, i)
-    {
-        maxDx = max(maxDx, mag(read.position()[i] - xRef[i]));
-    }
-    EXPECT_EQ(maxDx, 0);
+    EXPECT_EQ(maxDistance(read.position(), xRef), 0);
 }
 
 

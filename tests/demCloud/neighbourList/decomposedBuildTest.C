@@ -60,16 +60,7 @@ TEST(neighbourList, buildDecomposedIsTheSerialListOfTheOwnedGrains)
     List<vector> x(n);
     List<scalar> d(n);
     List<bool> frozen(n, false);
-    forAll(x, i)
-    {
-        x[i] = vector
-        (
-            6e-3*rnd.sample01<scalar>(),
-            6e-3*rnd.sample01<scalar>(),
-            3e-3*rnd.sample01<scalar>()
-        );
-        d[i] = 0.6e-3 + 0.25e-3*rnd.sample01<scalar>();
-    }
+    testClouds::randomBed(rnd, x, d);
     frozen[3] = frozen[7] = frozen[8] = true;
 
     // The serial list (ids = storage indices), checked by brute force

@@ -11,7 +11,8 @@ License
 
 Description
     Helper of the neighbourList unit tests: the contact materials sand and
-    wall (the same elastic and friction constants; no cohesion).
+    wall (the same elastic and friction constants; no cohesion), and a
+    dense random bed (grains of 0.6-0.85 mm in a 6 x 6 x 3 mm box).
 
 \*---------------------------------------------------------------------------*/
 
@@ -20,6 +21,9 @@ Description
 
 #include "dictionary.H"
 #include "IStringStream.H"
+#include "Random.H"
+#include "vector.H"
+#include "List.H"
 
 namespace Foam
 {
@@ -36,6 +40,23 @@ inline dictionary materialsDict()
         " friction 0.5; cohesionEnergyDensity 0; } }"
     );
     return dictionary(is);
+}
+
+
+//- Grains of 0.6-0.85 mm at random in a 6 x 6 x 3 mm box (dense: pairs);
+//  per grain its position's three samples, then its diameter's
+inline void randomBed(Random& rnd, List<vector>& x, List<scalar>& d)
+{
+    forAll(x, i)
+    {
+        x[i] = vector
+        (
+            6e-3*rnd.sample01<scalar>(),
+            6e-3*rnd.sample01<scalar>(),
+            3e-3*rnd.sample01<scalar>()
+        );
+        d[i] = 0.6e-3 + 0.25e-3*rnd.sample01<scalar>();
+    }
 }
 
 } // End namespace testClouds

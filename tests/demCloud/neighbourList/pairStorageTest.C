@@ -111,16 +111,7 @@ TEST(neighbourList, splitHistoryTravelsWithItsPairs)
     List<vector> x(n);
     List<scalar> d(n);
     const List<bool> frozen(n, false);
-    forAll(x, i)
-    {
-        x[i] = vector
-        (
-            6e-3*rnd.sample01<scalar>(),
-            6e-3*rnd.sample01<scalar>(),
-            3e-3*rnd.sample01<scalar>()
-        );
-        d[i] = 0.6e-3 + 0.25e-3*rnd.sample01<scalar>();
-    }
+    testClouds::randomBed(rnd, x, d);
 
     neighbourList list;
     list.build(x, d, frozen, labelList(), walls, skin);
