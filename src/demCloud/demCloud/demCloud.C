@@ -345,7 +345,6 @@ Foam::demCloud::demCloud
     pairs_(neighbours_.pairs()),
     wallPairs_(neighbours_.wallPairs()),
     forcesValid_(false),
-    pairCut_(),
     pairConst_(),
     wallConst_(),
     pairConstValid_(false),

@@ -269,21 +269,15 @@ private:
             bool forcesValid_;
 
             //- The constants of a grain pair of the list, aligned with
-            //  pairs_ (made once per list build, demCloudForces.C), in
-            //  two arrays: what the cut-off test reads for every list
-            //  pair (16 bytes), what the law reads for a touching one
-            struct pairCutoff
+            //  pairs_ (made once per list build, demCloudForces.C)
+            struct pairConstants
             {
                 //- Storage indices
                 label i, j;
-                //- Contact test 0.5 (d_i + d_j) [m]
-                scalar halfDSum;
-            };
-
-            struct pairConstants
-            {
-                //- Radii R_i, R_j and R_i + R_j [m]
-                scalar RI, RJ, RSum;
+                //- Radii R_i, R_j [m]
+                scalar RI, RJ;
+                //- Contact test 0.5 (d_i + d_j) and R_i + R_j [m]
+                scalar halfDSum, RSum;
                 //- Effective radius R* and mass m* (a frozen partner
                 //  has infinite mass) [m], [kg]
                 scalar Rstar, mstar;
@@ -299,7 +293,6 @@ private:
                 const contactPairCoefficients* coeffs;
             };
 
-            DynamicList<pairCutoff> pairCut_;
             DynamicList<pairConstants> pairConst_;
             DynamicList<wallConstants> wallConst_;
 

@@ -16,10 +16,9 @@ Description
     of models from user libraries (one virtual call per model per contact).
 
     Per step and contact the loops read the pair's constants (indices,
-    radii, R*, m*, the material pair's coefficients: pairCut_ (indices and
-    cut-off distance, read for every list pair) and pairConst_ (read for
-    the touching ones), made once per list build by makePairConstants,
-    aligned with the pair list like the contact history) and the grains' positions and velocities; every
+    radii, R*, m*, the material pair's coefficients: pairConst_, made once
+    per list build by makePairConstants, aligned with the pair list like
+    the contact history) and the grains' positions and velocities; every
     kernel call is inlined (flatten). The geometry of a contact is
     contactGeometry::particleParticle from the pair's constants (the
     factory the per-contact construction also goes through) and
@@ -430,20 +429,18 @@ void Foam::demCloud::makePairConstants()
 {
     const contactMaterials& mat = law_.materials();
 
-    pairCut_.setSize(pairs_.size());
     pairConst_.setSize(pairs_.size());
     forAll(pairs_, k)
     {
         const label i = pairs_[k].i;
         const label j = pairs_[k].j;
-        pairCutoff& r = pairCut_[k];
-        r.i = i;
-        r.j = j;
-        r.halfDSum = 0.5*(d_[i] + d_[j]);
         pairConstants& q = pairConst_[k];
+        q.i = i;
+        q.j = j;
         // The same expressions as contactGeometry::particleParticle
         q.RI = 0.5*d_[i];
         q.RJ = 0.5*d_[j];
+        q.halfDSum = 0.5*(d_[i] + d_[j]);
         q.RSum = q.RI + q.RJ;
         q.Rstar = q.RI*q.RJ/(q.RI + q.RJ);
         q.mstar = mass_[i]*mass_[j]/(mass_[i] + mass_[j]);
@@ -488,11 +485,10 @@ inline void Foam::demCloud::pairContact
     vector* __restrict__ f = f_.data();
     vector* __restrict__ t = torque_.data();
 
-    const pairCutoff& r = pairCut_[k];
     const pairConstants& q = pairConst_[k];
     pairEntry& p = pairs_[k];
-    const label i = r.i;
-    const label j = r.j;
+    const label i = q.i;
+    const label j = q.j;
     const vector dx(x[i] - x[j]);
     const scalar r2 = magSqr(dx);
     // An intact bond is evaluated across a gap too (parallelBond;
@@ -500,7 +496,7 @@ inline void Foam::demCloud::pairContact
     const bool bonded = p.bond == contactHistory::bondState::intact;
     // The whole history (the hot part and the cold store's), stored back
     contactHistory h(neighbours_.history(p));
-    if (!bonded && r2 >= r.halfDSum*r.halfDSum)
+    if (!bonded && r2 >= q.halfDSum*q.halfDSum)
     {
         h.resetSprings();
         kernel.cohesion().separate(h);
@@ -562,7 +558,6 @@ inline void Foam::demCloud::contactBlockLoop
     const vector* __restrict__ w = omega_.cdata();
     vector* __restrict__ f = f_.data();
     vector* __restrict__ t = torque_.data();
-    const pairCutoff* __restrict__ pr = pairCut_.cdata();
     const pairConstants* __restrict__ pc = pairConst_.cdata();
     pairEntry* __restrict__ pe = pairs_.data();
     const label np = pairs_.size();
@@ -587,7 +582,7 @@ inline void Foam::demCloud::contactBlockLoop
         const label kEnd = min(np, k + chunk);
         for (; k < kEnd; ++k)
         {
-            const pairCutoff& q = pr[k];
+            const pairConstants& q = pc[k];
             const bool intact =
                 pe[k].bond == contactHistory::bondState::intact;
             if (intact && !bonds)
@@ -636,8 +631,8 @@ inline void Foam::demCloud::contactBlockLoop
             label oI[Width], oJ[Width];
             for (label l = 0; l < Width; ++l)
             {
-                oI[l] = 3*pr[kl[l]].i;
-                oJ[l] = 3*pr[kl[l]].j;
+                oI[l] = 3*pair(l).i;
+                oJ[l] = 3*pair(l).j;
             }
             const scalar* __restrict__ xs = x[0].cdata();
             const scalar* __restrict__ vs = v[0].cdata();
@@ -685,7 +680,7 @@ inline void Foam::demCloud::contactBlockLoop
             const label nl = min(nt - b, label(Width));
             for (label l = 0; l < nl; ++l)
             {
-                const pairCutoff& q = pr[kl[l]];
+                const pairConstants& q = pc[kl[l]];
                 pairEntry& p = pe[kl[l]];
                 if (!(out.overlap[l] > 0))
                 {
