@@ -23,6 +23,7 @@ Description
 #include "scratchTime.H"
 #include "Time.H"
 #include "IStringStream.H"
+#include "../neighbourList/pairHistoryTestFunctions.H"
 #include <sstream>
 
 #undef Log
@@ -77,6 +78,31 @@ void load(demCloud& cloud)
     }
 }
 
+//- The 4 x 4 x 4 cube of touching grains (overlap 1e-12 m), inserted in
+//  a shuffled order (lattice site 23 k mod 64)
+void addBondedCube(demCloud& cloud)
+{
+    for (label k = 0; k < N; ++k)
+    {
+        const label s = (23*k) % N;
+        const label ix = s % nSide;
+        const label iy = (s/nSide) % nSide;
+        const label iz = s/(nSide*nSide);
+        cloud.addParticle((d - 1e-12)*vector(ix, iy, iz), d, rho);
+    }
+}
+
+//- The largest distance between the points of a and b [m]
+scalar maxDistance(const UList<vector>& a, const UList<vector>& b)
+{
+    scalar dMax = 0;
+    forAll(a, i)
+    {
+        dMax = max(dMax, mag(a[i] - b[i]));
+    }
+    return dMax;
+}
+
 //- Values by origId
 template<class Type>
 List<Type> byOrigId(const demCloud& cloud, const UList<Type>& values)
@@ -117,17 +143,7 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
     label nBondsRef = 0, nContactsRef = 0;
     {
         demCloud cloud(runTime, nullptr, orderDict("none"));
-        for (label k = 0; k < N; ++k)
-        {
-            const label s = (23*k) % N;
-            const label ix = s % nSide;
-            const label iy = (s/nSide) % nSide;
-            const label iz = s/(nSide*nSide);
-            cloud.addParticle
-            (
-                (d - 1e-12)*vector(ix, iy, iz), d, rho
-            );
-        }
+        addBondedCube(cloud);
         ASSERT_EQ(cloud.cement(), 3*nSide*nSide*(nSide - 1));
         load(cloud);
         cloud.evolve(2000);
@@ -143,10 +159,11 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
         scalar shear = 0, rolling = 0, bondShear = 0, bending = 0;
         for (const auto& p : cloud.pairs())
         {
-            shear = max(shear, mag(p.history.shearDisplacement));
-            rolling = max(rolling, mag(p.history.rollingTorque));
-            bondShear = max(bondShear, mag(p.history.bondShearForce));
-            bending = max(bending, mag(p.history.bondBendingMoment));
+            const contactHistory h(cloud.pairHistoryOf(p));
+            shear = max(shear, mag(h.shearDisplacement));
+            rolling = max(rolling, mag(h.rollingTorque));
+            bondShear = max(bondShear, mag(h.bondShearForce));
+            bending = max(bending, mag(h.bondBendingMoment));
         }
         ASSERT_GT(shear, 0);
         ASSERT_GT(rolling, 0);
@@ -214,12 +231,63 @@ TEST(grainOrder, sortedCloudContinuesTheRun)
     EXPECT_EQ(log.find("grains sorted"), std::string::npos) << log;
     load(again);
     again.evolve(1000);
-    scalar maxDx = 0;
-    forAll(xSorted, i)
+    EXPECT_EQ(maxDistance(again.position(), xSorted), 0);
+}
+
+
+// The contact histories through a restart (grain I/O: uniform/contact*
+// and the parallel bonds' state): the bonded, loaded cube of
+// sortedCloudContinuesTheRun after 2000 steps, written and read back
+// (grainOrder none: the same storage order): every pair of the read
+// cloud has, bit for bit, every member of the whole history of the
+// writer's pair (neighbourList's hot part and cold store), and the read
+// cloud continues bit for bit. Shown to fail: with the rolling torque
+// not stored back by demCloudRead.C's history assignment.
+// Running time: 0.1 s.
+TEST(grainOrder, restartCarriesEveryHistoryMember)
+{
+    Time& runTime = testClouds::scratchTime("grainOrderUnit", "restart");
+    DynamicList<contactHistory> hRef;
+    DynamicList<label> iRef, jRef;
+    vectorField xRef;
     {
-        maxDx = max(maxDx, mag(again.position()[i] - xSorted[i]));
+        demCloud cloud(runTime, nullptr, orderDict("none"));
+        addBondedCube(cloud);
+        ASSERT_EQ(cloud.cement(), 3*nSide*nSide*(nSide - 1));
+        load(cloud);
+        cloud.evolve(2000);
+        cloud.write("1");
+        for (const auto& p : cloud.pairs())
+        {
+            iRef.append(p.i);
+            jRef.append(p.j);
+            hRef.append(cloud.pairHistoryOf(p));
+        }
+        load(cloud);
+        cloud.evolve(500);
+        xRef = cloud.position();
     }
-    EXPECT_EQ(maxDx, 0);
+    runTime.setTime(instant(1, "1"), 0);
+    demCloud read(runTime, nullptr, orderDict("none"));
+    ASSERT_EQ(read.pairs().size(), hRef.size());
+    label nBad = 0, nRolling = 0, nBond = 0;
+    forAll(hRef, k)
+    {
+        const auto& p = read.pairs()[k];
+        ASSERT_EQ(p.i, iRef[k]);
+        ASSERT_EQ(p.j, jRef[k]);
+        const contactHistory h(read.pairHistoryOf(p));
+        nBad += !sameHistory(h, hRef[k]);
+        nRolling += mag(hRef[k].rollingTorque) > 0;
+        nBond += mag(hRef[k].bondBendingMoment) > 0;
+    }
+    EXPECT_EQ(nBad, 0);
+    // The test has rolling torques and bond moments to carry
+    EXPECT_GT(nRolling, 50);
+    EXPECT_GT(nBond, 50);
+    load(read);
+    read.evolve(500);
+    EXPECT_EQ(maxDistance(read.position(), xRef), 0);
 }
 
 
