@@ -73,6 +73,17 @@ static_assert
     sizeof(Foam::neighbourList::pairEntry) == 40,
     "neighbourList::pairEntry is not 40 bytes"
 );
+// The whole history: 128 bytes today (spring, bond state, rolling torque,
+// bond energy density, the four parallel-bond members). A member added to
+// contactHistory must be added to the split storage too (pairEntry,
+// coldHistory, coldIsZero, history(), setHistory()), or it is dropped at
+// every step: this fails the build until that is done
+static_assert
+(
+    sizeof(Foam::contactHistory) == 128,
+    "contactHistory changed: update neighbourList's split storage"
+    " (pairEntry, coldHistory, coldIsZero, history, setHistory)"
+);
 #endif
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
