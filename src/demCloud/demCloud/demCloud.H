@@ -272,15 +272,18 @@ private:
             //  pairs_ (made once per list build, demCloudForces.C)
             struct pairConstants
             {
-                //- Storage indices
-                label i, j;
-                //- Radii R_i, R_j [m]
-                scalar RI, RJ;
-                //- Contact test 0.5 (d_i + d_j) and R_i + R_j [m]
-                scalar halfDSum, RSum;
-                //- Effective radius R* and mass m* (a frozen partner
-                //  has infinite mass) [m], [kg]
-                scalar Rstar, mstar;
+                //- Grains i, j as offsets into the grain arrays'
+                //  doubles: 3 i, 3 j (x_[i] at x_.cdata()->cdata() + oI)
+                label oI, oJ;
+                //- Radii R_i, R_j, R_i + R_j and the effective radius R*
+                //  [m] (consecutive: the block loop loads the four at
+                //  once)
+                scalar RI, RJ, RSum, Rstar;
+                //- Effective mass m* (a frozen partner has infinite
+                //  mass) [kg]
+                scalar mstar;
+                //- The contact test's (0.5 (d_i + d_j))^2 [m^2]
+                scalar cutSqr;
                 //- The material pair's coefficients
                 const contactPairCoefficients* coeffs;
             };

@@ -48,6 +48,8 @@ Description
 #include "contactForce.H"
 #include "hertzHistoryBlock.H"
 
+#include <type_traits>
+
 // The four-lane block's vectors (32 bytes) pass between inline functions
 // that are all inlined into contactBlocksAvx2 (target "avx2", flatten):
 // GCC's note that such a call's ABI differs without AVX does not apply
@@ -134,6 +136,28 @@ inline void gatherLaw
     );
     in.cohesive = ops::gatherMask([&](label l){ return coh[l]; });
 }
+
+
+//- f(std::integral_constant<int, L>()) for L = First, ..., Width - 1 (a
+//  block's lanes unrolled, each lane's number a constant)
+template<int First, int Width>
+struct forLanes
+{
+    template<class F>
+    static inline void run(const F& f)
+    {
+        f(std::integral_constant<int, First>());
+        forLanes<First + 1, Width>::run(f);
+    }
+};
+
+template<int Width>
+struct forLanes<Width, Width>
+{
+    template<class F>
+    static inline void run(const F&)
+    {}
+};
 
 
 //- The wall point and normal of a grain-wall list pair, in the list's
@@ -435,12 +459,14 @@ void Foam::demCloud::makePairConstants()
         const label i = pairs_[k].i;
         const label j = pairs_[k].j;
         pairConstants& q = pairConst_[k];
-        q.i = i;
-        q.j = j;
+        q.oI = 3*i;
+        q.oJ = 3*j;
         // The same expressions as contactGeometry::particleParticle
         q.RI = 0.5*d_[i];
         q.RJ = 0.5*d_[j];
-        q.halfDSum = 0.5*(d_[i] + d_[j]);
+        // The contact test's r^2 >= (0.5 (d_i + d_j))^2: the same product
+        const scalar halfDSum = 0.5*(d_[i] + d_[j]);
+        q.cutSqr = halfDSum*halfDSum;
         q.RSum = q.RI + q.RJ;
         q.Rstar = q.RI*q.RJ/(q.RI + q.RJ);
         q.mstar = mass_[i]*mass_[j]/(mass_[i] + mass_[j]);
@@ -487,8 +513,8 @@ inline void Foam::demCloud::pairContact
 
     const pairConstants& q = pairConst_[k];
     pairEntry& p = pairs_[k];
-    const label i = q.i;
-    const label j = q.j;
+    const label i = p.i;
+    const label j = p.j;
     const vector dx(x[i] - x[j]);
     const scalar r2 = magSqr(dx);
     // An intact bond is evaluated across a gap too (parallelBond;
@@ -496,7 +522,7 @@ inline void Foam::demCloud::pairContact
     const bool bonded = p.bond == contactHistory::bondState::intact;
     // The whole history (the hot part and the cold store's), stored back
     contactHistory h(neighbours_.history(p));
-    if (!bonded && r2 >= q.halfDSum*q.halfDSum)
+    if (!bonded && r2 >= q.cutSqr)
     {
         h.resetSprings();
         kernel.cohesion().separate(h);
@@ -551,17 +577,22 @@ inline void Foam::demCloud::contactBlockLoop
     // and goes through the kernel (pairContact)
     typedef hertzHistoryBlockLanes<Width> block;
     typedef typename block::ops ops;
+    typedef typename block::lanes lanes;
     typedef hertzHistoryBlockEvaluates<Kernel> blockLaw;
 
-    const vector* __restrict__ x = x_.cdata();
-    const vector* __restrict__ v = v_.cdata();
-    const vector* __restrict__ w = omega_.cdata();
     vector* __restrict__ f = f_.data();
     vector* __restrict__ t = torque_.data();
+    // The grain arrays as doubles (pairConstants::oI, oJ: 3 i, 3 j)
+    const scalar* __restrict__ xs = x_.cdata()->cdata();
+    const scalar* __restrict__ vs = v_.cdata()->cdata();
+    const scalar* __restrict__ ws = omega_.cdata()->cdata();
+    scalar* const fs = f->data();
+    scalar* const ts = t->data();
     const pairConstants* __restrict__ pc = pairConst_.cdata();
     pairEntry* __restrict__ pe = pairs_.data();
     const label np = pairs_.size();
     const label nOwn = nOwned();
+    const label oOwn = 3*nOwn;
     // Counted here (a register), added to ncTotal at the end
     label nc = 0;
 
@@ -590,18 +621,23 @@ inline void Foam::demCloud::contactBlockLoop
                 bondedPair = true;
                 break;
             }
-            if
-            (
-                !intact
-             && magSqr(x[q.i] - x[q.j]) >= q.halfDSum*q.halfDSum
-            )
+            if (!intact)
             {
-                // The springs reset; separate() of a contact without an
-                // intact bond does nothing in the block laws (sjkr,
-                // noCohesion: kernelBase; cementedBond: only an intact
-                // bond breaks), so it is not called
-                neighbours_.resetSprings(pe[k]);
-                continue;
+                // |x_i - x_j|^2 as magSqr: (dx^2 + dy^2) + dz^2
+                const scalar* __restrict__ xI = xs + q.oI;
+                const scalar* __restrict__ xJ = xs + q.oJ;
+                const scalar dx = xI[0] - xJ[0];
+                const scalar dy = xI[1] - xJ[1];
+                const scalar dz = xI[2] - xJ[2];
+                if ((dx*dx + dy*dy) + dz*dz >= q.cutSqr)
+                {
+                    // The springs reset; separate() of a contact without
+                    // an intact bond does nothing in the block laws
+                    // (sjkr, noCohesion: kernelBase; cementedBond: only an
+                    // intact bond breaks), so it is not called
+                    neighbours_.resetSprings(pe[k]);
+                    continue;
+                }
             }
             touching[nt++] = k;
         }
@@ -625,43 +661,44 @@ inline void Foam::demCloud::contactBlockLoop
                 return *pc[kl[l]].coeffs;
             };
 
-            // The lanes' grains as offsets into the arrays' doubles (one
-            // index register per lane for x, v and omega: unrolled, the
-            // components are fixed displacements)
+            // The lanes' grains (one index register per lane for x, v and
+            // omega); per lane its three doubles, transposed into lanes
             label oI[Width], oJ[Width];
             for (label l = 0; l < Width; ++l)
             {
-                oI[l] = 3*pair(l).i;
-                oJ[l] = 3*pair(l).j;
+                oI[l] = pair(l).oI;
+                oJ[l] = pair(l).oJ;
             }
-            const scalar* __restrict__ xs = x[0].cdata();
-            const scalar* __restrict__ vs = v[0].cdata();
-            const scalar* __restrict__ ws = w[0].cdata();
 
             typename block::input in;
-            #pragma GCC unroll 3
-            for (direction d = 0; d < 3; ++d)
+            ops::gather3Difference
+            (
+                [&](label l){ return xs + oI[l]; },
+                [&](label l){ return xs + oJ[l]; },
+                in.dx
+            );
+            ops::gather3Difference
+            (
+                [&](label l){ return vs + oI[l]; },
+                [&](label l){ return vs + oJ[l]; },
+                in.vr
+            );
+            ops::gather3([&](label l){ return ws + oI[l]; }, in.wI);
+            ops::gather3([&](label l){ return ws + oJ[l]; }, in.wJ);
+            ops::gather3
+            (
+                [&](label l){ return pe[kl[l]].shearDisplacement.cdata(); },
+                in.xi
+            );
             {
-                in.dx[d] =
-                    ops::gather([&](label l){ return xs[oI[l] + d]; })
-                  - ops::gather([&](label l){ return xs[oJ[l] + d]; });
-                in.vr[d] =
-                    ops::gather([&](label l){ return vs[oI[l] + d]; })
-                  - ops::gather([&](label l){ return vs[oJ[l] + d]; });
-                in.wI[d] = ops::gather([&](label l){ return ws[oI[l] + d]; });
-                in.wJ[d] = ops::gather([&](label l){ return ws[oJ[l] + d]; });
-                in.xi[d] = ops::gather
-                (
-                    [&](label l)
-                    {
-                        return pe[kl[l]].shearDisplacement[d];
-                    }
-                );
+                // R_i, R_j, R_i + R_j, R* (consecutive in pairConstants)
+                lanes R[4];
+                ops::gather4([&](label l){ return &pair(l).RI; }, R);
+                in.RI = R[0];
+                in.RJ = R[1];
+                in.RSum = R[2];
+                in.Rstar = R[3];
             }
-            in.RI = ops::gather([&](label l){ return pair(l).RI; });
-            in.RJ = ops::gather([&](label l){ return pair(l).RJ; });
-            in.RSum = ops::gather([&](label l){ return pair(l).RSum; });
-            in.Rstar = ops::gather([&](label l){ return pair(l).Rstar; });
             in.mstar = ops::gather([&](label l){ return pair(l).mstar; });
             // One material pair in every lane (a bed of one material):
             // its coefficients broadcast, the same values as gathered
@@ -678,6 +715,32 @@ inline void Foam::demCloud::contactBlockLoop
             block::evaluate(in, historyDeltaT, cohesion, reduce, out);
 
             const label nl = min(nt - b, label(Width));
+            if (nl == Width && ops::all(out.overlap > ops::broadcast(0)))
+            {
+                // A whole block in contact: each lane's results from the
+                // registers (lane<L>), the same sums in the pairs' order
+                forLanes<0, Width>::run
+                (
+                    [&](const auto lc)
+                    {
+                        constexpr int l = decltype(lc)::value;
+                        const pairConstants& q = pc[kl[l]];
+                        const auto F = ops::template lane<l>(out.F);
+                        ops::addTo(fs + q.oI, F);
+                        ops::subtractFrom(fs + q.oJ, F);
+                        ops::addTo(ts + q.oI, ops::template lane<l>(out.TI));
+                        ops::addTo(ts + q.oJ, ops::template lane<l>(out.TJ));
+                        ops::store
+                        (
+                            pe[kl[l]].shearDisplacement.data(),
+                            ops::template lane<l>(out.xi)
+                        );
+                        nc += (q.oI < oOwn);
+                    }
+                );
+                continue;
+            }
+
             for (label l = 0; l < nl; ++l)
             {
                 const pairConstants& q = pc[kl[l]];
@@ -694,7 +757,7 @@ inline void Foam::demCloud::contactBlockLoop
                     (
                         intact
                      && h.bond != contactHistory::bondState::intact
-                     && q.i < nOwn
+                     && q.oI < oOwn
                     )
                     {
                         ++nBrokenBonds_;
@@ -702,13 +765,13 @@ inline void Foam::demCloud::contactBlockLoop
                     continue;
                 }
                 const vector F(out.F[0][l], out.F[1][l], out.F[2][l]);
-                f[q.i] += F;
-                f[q.j] -= F;
-                t[q.i] += vector(out.TI[0][l], out.TI[1][l], out.TI[2][l]);
-                t[q.j] += vector(out.TJ[0][l], out.TJ[1][l], out.TJ[2][l]);
+                f[p.i] += F;
+                f[p.j] -= F;
+                t[p.i] += vector(out.TI[0][l], out.TI[1][l], out.TI[2][l]);
+                t[p.j] += vector(out.TJ[0][l], out.TJ[1][l], out.TJ[2][l]);
                 p.shearDisplacement =
                     vector(out.xi[0][l], out.xi[1][l], out.xi[2][l]);
-                if (q.i < nOwn)
+                if (q.oI < oOwn)
                 {
                     ++nc;
                 }

@@ -143,12 +143,79 @@ struct hertzHistoryBlockEvaluates
 #endif
 
 /*---------------------------------------------------------------------------*\
+                   Class hertzHistoryLaneVectors Declaration
+\*---------------------------------------------------------------------------*/
+
+//- One lane's 3-vector of a block's results (x, y in xy, z in the low
+//  double of z with SSE2) and its sums into the grain arrays: the same
+//  per-component additions as Foam::vector's += and -=
+struct hertzHistoryLaneVectors
+{
+    #if defined(__SSE2__)
+    struct vec3
+    {
+        __m128d xy, z;
+    };
+
+    //- p[c] = p[c] + a[c], c < 3
+    static inline void addTo(scalar* p, const vec3& a)
+    {
+        _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), a.xy));
+        _mm_store_sd(p + 2, _mm_add_sd(_mm_load_sd(p + 2), a.z));
+    }
+
+    //- p[c] = p[c] - a[c], c < 3
+    static inline void subtractFrom(scalar* p, const vec3& a)
+    {
+        _mm_storeu_pd(p, _mm_sub_pd(_mm_loadu_pd(p), a.xy));
+        _mm_store_sd(p + 2, _mm_sub_sd(_mm_load_sd(p + 2), a.z));
+    }
+
+    //- p[c] = a[c], c < 3
+    static inline void store(scalar* p, const vec3& a)
+    {
+        _mm_storeu_pd(p, a.xy);
+        _mm_store_sd(p + 2, a.z);
+    }
+    #else
+    struct vec3
+    {
+        scalar x, y, z;
+    };
+
+    static inline void addTo(scalar* p, const vec3& a)
+    {
+        p[0] = p[0] + a.x;
+        p[1] = p[1] + a.y;
+        p[2] = p[2] + a.z;
+    }
+
+    static inline void subtractFrom(scalar* p, const vec3& a)
+    {
+        p[0] = p[0] - a.x;
+        p[1] = p[1] - a.y;
+        p[2] = p[2] - a.z;
+    }
+
+    static inline void store(scalar* p, const vec3& a)
+    {
+        p[0] = a.x;
+        p[1] = a.y;
+        p[2] = a.z;
+    }
+    #endif
+};
+
+
+/*---------------------------------------------------------------------------*\
                       Class hertzHistoryLanes Declaration
 \*---------------------------------------------------------------------------*/
 
 //- The lane vectors of a block of Width contacts and the operations that
-//  are not GCC vector-extension operators (the square root, any, the
-//  gather of a lane per contact)
+//  are not GCC vector-extension operators (the square root, any, all, the
+//  gather of a lane per contact; gather3, gather3Difference, gather4: the
+//  lanes of 3 or 4 consecutive doubles per contact, e.g. a grain's
+//  position, transposed; lane<L>: contact L's 3-vector of a result)
 template<int Width>
 struct hertzHistoryLanes;
 
@@ -156,6 +223,8 @@ struct hertzHistoryLanes;
 //- Two lanes: SSE2, the x86-64 baseline (or two scalars elsewhere)
 template<>
 struct hertzHistoryLanes<2>
+:
+    public hertzHistoryLaneVectors
 {
     typedef double lanes __attribute__((vector_size(16)));
     typedef decltype(lanes() > lanes()) laneMask;
@@ -192,6 +261,65 @@ struct hertzHistoryLanes<2>
     {
         return (m[0] | m[1]) != 0;
     }
+
+    static inline bool all(const laneMask& m)
+    {
+        return (m[0] & m[1]) != 0;
+    }
+
+    //- r[c] = {p(0)[c], p(1)[c]}, c < 3 (p(l): contact l's doubles)
+    template<class P>
+    static inline void gather3(const P& p, lanes r[3])
+    {
+        const scalar* p0 = p(0);
+        const scalar* p1 = p(1);
+        for (int c = 0; c < 3; ++c)
+        {
+            r[c] = lanes{p0[c], p1[c]};
+        }
+    }
+
+    //- r[c] = {a(0)[c], a(1)[c]} - {b(0)[c], b(1)[c]}, c < 3
+    template<class A, class B>
+    static inline void gather3Difference(const A& a, const B& b, lanes r[3])
+    {
+        lanes ra[3], rb[3];
+        gather3(a, ra);
+        gather3(b, rb);
+        for (int c = 0; c < 3; ++c)
+        {
+            r[c] = ra[c] - rb[c];
+        }
+    }
+
+    //- r[c] = {p(0)[c], p(1)[c]}, c < 4
+    template<class P>
+    static inline void gather4(const P& p, lanes r[4])
+    {
+        const scalar* p0 = p(0);
+        const scalar* p1 = p(1);
+        for (int c = 0; c < 4; ++c)
+        {
+            r[c] = lanes{p0[c], p1[c]};
+        }
+    }
+
+    typedef hertzHistoryLaneVectors::vec3 vec3;
+
+    //- Contact L's 3-vector of r: {r[0][L], r[1][L], r[2][L]}
+    template<int L>
+    static inline vec3 lane(const lanes r[3])
+    {
+        #if defined(__SSE2__)
+        const __m128d r0(r[0]), r1(r[1]), r2(r[2]);
+        return
+            L == 0
+          ? vec3{_mm_unpacklo_pd(r0, r1), r2}
+          : vec3{_mm_unpackhi_pd(r0, r1), _mm_unpackhi_pd(r2, r2)};
+        #else
+        return vec3{r[0][L], r[1][L], r[2][L]};
+        #endif
+    }
 };
 
 
@@ -202,6 +330,8 @@ struct hertzHistoryLanes<2>
 //  called only where the processor has it: demCloud's contactSimd)
 template<>
 struct hertzHistoryLanes<4>
+:
+    public hertzHistoryLaneVectors
 {
     typedef double lanes __attribute__((vector_size(32)));
     typedef decltype(lanes() > lanes()) laneMask;
@@ -236,6 +366,101 @@ struct hertzHistoryLanes<4>
     static inline bool any(const laneMask& m)
     {
         return ((m[0] | m[1]) | (m[2] | m[3])) != 0;
+    }
+
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline bool all(const laneMask& m)
+    {
+        return _mm256_movemask_pd(__m256d(m)) == 0xf;
+    }
+
+    //- The 4 x 4 transpose of the rows a[l]: r[c][l] = a[l][c], c < n
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline void transpose
+    (
+        const __m256d a[4],
+        lanes r[],
+        const int n
+    )
+    {
+        const __m256d t0 = _mm256_unpacklo_pd(a[0], a[1]);
+        const __m256d t1 = _mm256_unpackhi_pd(a[0], a[1]);
+        const __m256d t2 = _mm256_unpacklo_pd(a[2], a[3]);
+        const __m256d t3 = _mm256_unpackhi_pd(a[2], a[3]);
+        r[0] = lanes(_mm256_permute2f128_pd(t0, t2, 0x20));
+        r[1] = lanes(_mm256_permute2f128_pd(t1, t3, 0x20));
+        r[2] = lanes(_mm256_permute2f128_pd(t0, t2, 0x31));
+        if (n > 3)
+        {
+            r[3] = lanes(_mm256_permute2f128_pd(t1, t3, 0x31));
+        }
+    }
+
+    //- The loads of 3 doubles: the fourth masked (0, nothing read)
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline __m256d load3(const scalar* p)
+    {
+        return _mm256_maskload_pd(p, _mm256_set_epi64x(0, -1, -1, -1));
+    }
+
+    //- r[c] = {p(0)[c], ..., p(3)[c]}, c < 3 (p(l): contact l's doubles)
+    template<class P>
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline void gather3(const P& p, lanes r[3])
+    {
+        const __m256d a[4] = {load3(p(0)), load3(p(1)), load3(p(2)), load3(p(3))};
+        transpose(a, r, 3);
+    }
+
+    //- r[c] = {a(0)[c] - b(0)[c], ...}, c < 3: each lane's difference
+    //  before the transpose (the same subtractions)
+    template<class A, class B>
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline void gather3Difference(const A& a, const B& b, lanes r[3])
+    {
+        const __m256d d[4] =
+        {
+            _mm256_sub_pd(load3(a(0)), load3(b(0))),
+            _mm256_sub_pd(load3(a(1)), load3(b(1))),
+            _mm256_sub_pd(load3(a(2)), load3(b(2))),
+            _mm256_sub_pd(load3(a(3)), load3(b(3)))
+        };
+        transpose(d, r, 3);
+    }
+
+    //- r[c] = {p(0)[c], ..., p(3)[c]}, c < 4
+    template<class P>
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline void gather4(const P& p, lanes r[4])
+    {
+        const __m256d a[4] =
+        {
+            _mm256_loadu_pd(p(0)), _mm256_loadu_pd(p(1)),
+            _mm256_loadu_pd(p(2)), _mm256_loadu_pd(p(3))
+        };
+        transpose(a, r, 4);
+    }
+
+    typedef hertzHistoryLaneVectors::vec3 vec3;
+
+    //- Contact L's 3-vector of r: {r[0][L], r[1][L], r[2][L]}
+    template<int L>
+    HERTZHISTORYBLOCK_TARGET_AVX2
+    static inline vec3 lane(const lanes r[3])
+    {
+        // {r0[0] r1[0] | r0[2] r1[2]} and {r0[1] r1[1] | r0[3] r1[3]}
+        const __m256d lo = _mm256_unpacklo_pd(__m256d(r[0]), __m256d(r[1]));
+        const __m256d hi = _mm256_unpackhi_pd(__m256d(r[0]), __m256d(r[1]));
+        const __m128d z =
+            L < 2
+          ? _mm256_castpd256_pd128(__m256d(r[2]))
+          : _mm256_extractf128_pd(__m256d(r[2]), 1);
+        const __m128d xy =
+            L == 0 ? _mm256_castpd256_pd128(lo)
+          : L == 1 ? _mm256_castpd256_pd128(hi)
+          : L == 2 ? _mm256_extractf128_pd(lo, 1)
+          : _mm256_extractf128_pd(hi, 1);
+        return vec3{xy, L % 2 == 0 ? z : _mm_unpackhi_pd(z, z)};
     }
 };
 
