@@ -593,7 +593,10 @@ inline void Foam::demCloud::contactBlockLoop
     const label np = pairs_.size();
     const label nOwn = nOwned();
     const label oOwn = 3*nOwn;
-    // Counted here (a register), added to ncTotal at the end
+    const bool allOwned = nOwn == size();
+    // The contacts: counted here (a register) per chunk, the touching
+    // pairs less those of a ghost grain i (decomposed) and the open lanes;
+    // added to ncTotal at the end
     label nc = 0;
 
     // A chunk of list pairs holds at most as many touching ones: one
@@ -623,13 +626,7 @@ inline void Foam::demCloud::contactBlockLoop
             }
             if (!intact)
             {
-                // |x_i - x_j|^2 as magSqr: (dx^2 + dy^2) + dz^2
-                const scalar* __restrict__ xI = xs + q.oI;
-                const scalar* __restrict__ xJ = xs + q.oJ;
-                const scalar dx = xI[0] - xJ[0];
-                const scalar dy = xI[1] - xJ[1];
-                const scalar dz = xI[2] - xJ[2];
-                if ((dx*dx + dy*dy) + dz*dz >= q.cutSqr)
+                if (ops::distanceSqr(xs + q.oI, xs + q.oJ) >= q.cutSqr)
                 {
                     // The springs reset; separate() of a contact without
                     // an intact bond does nothing in the block laws
@@ -646,6 +643,16 @@ inline void Foam::demCloud::contactBlockLoop
         for (label l = nt; l < nt + Width && nt; ++l)
         {
             touching[l] = touching[nt - 1];
+        }
+        // A pair is counted on the processor of its lower-id grain i
+        // (decomposed: a pair across a boundary is on both)
+        nc += nt;
+        if (!allOwned)
+        {
+            for (label l = 0; l < nt; ++l)
+            {
+                nc -= (pc[touching[l]].oI >= oOwn);
+            }
         }
 
         for (label b = 0; b < nt; b += Width)
@@ -735,7 +742,6 @@ inline void Foam::demCloud::contactBlockLoop
                             pe[kl[l]].shearDisplacement.data(),
                             ops::template lane<l>(out.xi)
                         );
-                        nc += (q.oI < oOwn);
                     }
                 );
                 continue;
@@ -747,6 +753,8 @@ inline void Foam::demCloud::contactBlockLoop
                 pairEntry& p = pe[kl[l]];
                 if (!(out.overlap[l] > 0))
                 {
+                    // Not a contact (counted above)
+                    nc -= (q.oI < oOwn);
                     contactHistory h(neighbours_.history(p));
                     const bool intact =
                         h.bond == contactHistory::bondState::intact;
@@ -771,10 +779,6 @@ inline void Foam::demCloud::contactBlockLoop
                 t[p.j] += vector(out.TJ[0][l], out.TJ[1][l], out.TJ[2][l]);
                 p.shearDisplacement =
                     vector(out.xi[0][l], out.xi[1][l], out.xi[2][l]);
-                if (q.oI < oOwn)
-                {
-                    ++nc;
-                }
             }
         }
 

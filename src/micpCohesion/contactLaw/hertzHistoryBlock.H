@@ -177,6 +177,23 @@ struct hertzHistoryLaneVectors
         _mm_storeu_pd(p, a.xy);
         _mm_store_sd(p + 2, a.z);
     }
+
+    //- |a - b|^2 of the 3-vectors at a and b as Foam::magSqr sums it:
+    //  (d_x^2 + d_y^2) + d_z^2 (x and y one pair of lanes)
+    static inline scalar distanceSqr(const scalar* a, const scalar* b)
+    {
+        const __m128d dxy = _mm_sub_pd(_mm_loadu_pd(a), _mm_loadu_pd(b));
+        const __m128d dz = _mm_sub_sd(_mm_load_sd(a + 2), _mm_load_sd(b + 2));
+        const __m128d sxy = _mm_mul_pd(dxy, dxy);
+        return _mm_cvtsd_f64
+        (
+            _mm_add_sd
+            (
+                _mm_add_sd(sxy, _mm_unpackhi_pd(sxy, sxy)),
+                _mm_mul_sd(dz, dz)
+            )
+        );
+    }
     #else
     struct vec3
     {
@@ -202,6 +219,14 @@ struct hertzHistoryLaneVectors
         p[0] = a.x;
         p[1] = a.y;
         p[2] = a.z;
+    }
+
+    static inline scalar distanceSqr(const scalar* a, const scalar* b)
+    {
+        const scalar dx = a[0] - b[0];
+        const scalar dy = a[1] - b[1];
+        const scalar dz = a[2] - b[2];
+        return (dx*dx + dy*dy) + dz*dz;
     }
     #endif
 };
