@@ -318,23 +318,28 @@ inline void wallBlockLoop
                 return *wc[kb[l]].coeffs;
             };
 
+            // The chunk's lanes as they are; per lane the three doubles of
+            // omega and the spring, transposed into lanes
             typename block::wallInput in;
-            #pragma GCC unroll 3
             for (direction d = 0; d < 3; ++d)
             {
-                in.n[d] = ops::gather([&](label l){ return nb[d][b + l]; });
-                in.vr[d] = ops::gather([&](label l){ return vb[d][b + l]; });
-                in.wI[d] =
-                    ops::gather([&](label l){ return w[wc[kb[l]].i][d]; });
-                in.xi[d] = ops::gather
-                (
-                    [&](label l)
-                    {
-                        return we[kb[l]].history.shearDisplacement[d];
-                    }
-                );
+                in.n[d] = ops::load(nb[d] + b);
+                in.vr[d] = ops::load(vb[d] + b);
             }
-            in.distance = ops::gather([&](label l){ return db[b + l]; });
+            ops::gather3
+            (
+                [&](label l){ return w[wc[kb[l]].i].cdata(); },
+                in.wI
+            );
+            ops::gather3
+            (
+                [&](label l)
+                {
+                    return we[kb[l]].history.shearDisplacement.cdata();
+                },
+                in.xi
+            );
+            in.distance = ops::load(db + b);
             in.R = ops::gather([&](label l){ return wc[kb[l]].R; });
             in.m = ops::gather([&](label l){ return m[wc[kb[l]].i]; });
             gatherLaw<Width>
@@ -350,6 +355,28 @@ inline void wallBlockLoop
             block::evaluateWall(in, historyDeltaT, cohesion, reduce, out);
 
             const label nl = min(nt - b, label(Width));
+            if (nl == Width && ops::all(out.overlap > ops::broadcast(0)))
+            {
+                // A whole block in contact: each lane's results from the
+                // registers (lane<L>), the same sums in the pairs' order
+                forLanes<0, Width>::run
+                (
+                    [&](const auto lc)
+                    {
+                        constexpr int l = decltype(lc)::value;
+                        const label i = wc[kb[l]].i;
+                        ops::addTo(f[i].data(), ops::template lane<l>(out.F));
+                        ops::addTo(t[i].data(), ops::template lane<l>(out.TI));
+                        ops::store
+                        (
+                            we[kb[l]].history.shearDisplacement.data(),
+                            ops::template lane<l>(out.xi)
+                        );
+                    }
+                );
+                nw += Width;
+                continue;
+            }
             for (label l = 0; l < nl; ++l)
             {
                 const label i = wc[kb[l]].i;

@@ -86,6 +86,7 @@ SourceFiles
 #endif
 
 #include <cmath>
+#include <cstring>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -259,6 +260,14 @@ struct hertzHistoryLanes<2>
         return lanes{s, s};
     }
 
+    //- The lanes {p[0], ..., p[1]} (consecutive doubles)
+    static inline lanes load(const scalar* p)
+    {
+        lanes r;
+        std::memcpy(&r, p, sizeof(r));
+        return r;
+    }
+
     //- The lane vector {f(0), f(1)}
     template<class F>
     static inline lanes gather(const F& f)
@@ -364,6 +373,14 @@ struct hertzHistoryLanes<4>
     static inline lanes broadcast(const scalar s)
     {
         return lanes{s, s, s, s};
+    }
+
+    //- The lanes {p[0], ..., p[3]} (consecutive doubles)
+    static inline lanes load(const scalar* p)
+    {
+        lanes r;
+        std::memcpy(&r, p, sizeof(r));
+        return r;
     }
 
     template<class F>
