@@ -26,6 +26,13 @@ Description
 #include <utility>
 #include <vector>
 
+// The rebuild test four grains at a time (AVX, x86-64 GCC or clang; called
+// only where the processor has AVX2, as the contact blocks)
+#if defined(__x86_64__) && defined(__GNUC__)
+    #define NEIGHBOURLIST_AVX2 1
+    #include <immintrin.h>
+#endif
+
 // * * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * //
 
 namespace
@@ -61,6 +68,73 @@ void gridCells
         h *= 1.25;
     }
 }
+
+
+#if defined(NEIGHBOURLIST_AVX2)
+//- Has one of the first 4 (n/4) grains moved by more than sqrt(lim) since
+//  x0 (x, x0: the positions' doubles)? |x - x0|^2 as magSqr sums it,
+//  (d_x^2 + d_y^2) + d_z^2, of four grains at once: their 12 doubles
+//  loaded as three rows and the squares sorted into x, y and z lanes
+__attribute__((target("avx2")))
+bool movedFarAvx2
+(
+    const Foam::scalar* __restrict__ x,
+    const Foam::scalar* __restrict__ x0,
+    const Foam::label n,
+    const Foam::scalar lim
+)
+{
+    const __m256d limit = _mm256_set1_pd(lim);
+    const Foam::label nBlocks = n/4;
+    // A chunk of 16 blocks (64 grains) tested at once
+    Foam::label b = 0;
+    while (b < nBlocks)
+    {
+        const Foam::label bEnd = Foam::min(nBlocks, b + 16);
+        __m256d far = _mm256_setzero_pd();
+        for (; b < bEnd; ++b)
+        {
+            const Foam::label o = 12*b;
+            const __m256d d0 =
+                _mm256_sub_pd(_mm256_loadu_pd(x + o), _mm256_loadu_pd(x0 + o));
+            const __m256d d1 = _mm256_sub_pd
+            (
+                _mm256_loadu_pd(x + o + 4), _mm256_loadu_pd(x0 + o + 4)
+            );
+            const __m256d d2 = _mm256_sub_pd
+            (
+                _mm256_loadu_pd(x + o + 8), _mm256_loadu_pd(x0 + o + 8)
+            );
+            // s0 = {x0 y0 | z0 x1}, s1 = {y1 z1 | x2 y2}, s2 = {z2 x3 | y3 z3}
+            const __m256d s0 = _mm256_mul_pd(d0, d0);
+            const __m256d s1 = _mm256_mul_pd(d1, d1);
+            const __m256d s2 = _mm256_mul_pd(d2, d2);
+            // {x0 y0 | x2 y2}, {z0 x1 | z2 x3}, {y1 z1 | y3 z3}
+            const __m256d p = _mm256_blend_pd(s0, s1, 0xc);
+            const __m256d q = _mm256_permute2f128_pd(s0, s2, 0x21);
+            const __m256d r = _mm256_blend_pd(s1, s2, 0xc);
+            const __m256d sx = _mm256_blend_pd(p, q, 0xa);
+            const __m256d sy = _mm256_shuffle_pd(p, r, 0x5);
+            const __m256d sz = _mm256_blend_pd(q, r, 0xa);
+            far = _mm256_or_pd
+            (
+                far,
+                _mm256_cmp_pd
+                (
+                    _mm256_add_pd(_mm256_add_pd(sx, sy), sz),
+                    limit,
+                    _CMP_GT_OQ
+                )
+            );
+        }
+        if (_mm256_movemask_pd(far))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+#endif
 
 } // End anonymous namespace
 
@@ -751,7 +825,25 @@ bool Foam::neighbourList::needRebuild
         return true;
     }
     const scalar lim = sqr(0.5*skin);
-    forAll(x, i)
+    label i0 = 0;
+    #if defined(NEIGHBOURLIST_AVX2)
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2 && x.size())
+    {
+        if
+        (
+            movedFarAvx2
+            (
+                x.cdata()->cdata(), x0_.cdata()->cdata(), x.size(), lim
+            )
+        )
+        {
+            return true;
+        }
+        i0 = 4*(x.size()/4);
+    }
+    #endif
+    for (label i = i0; i < x.size(); ++i)
     {
         if (magSqr(x[i] - x0_[i]) > lim)
         {

@@ -33,7 +33,10 @@ Description
     in the list whatever the distance (a parallel bond holds across a gap).
 
     Rebuild (needRebuild): when a grain has moved, or a wall travelled,
-    more than skin/2 since the last build, or after invalidate().
+    more than skin/2 since the last build, or after invalidate(). The
+    grains' test |x - x0|^2 > (skin/2)^2 (as magSqr sums it) four grains at
+    a time where the processor has AVX2 (the same decision:
+    tests/demCloud/neighbourList/needRebuildTest.C).
 
     The pair list's history is split (issue 17: the list is streamed at
     every step): a list entry (pairEntry, 40 bytes) holds the members the
