@@ -606,6 +606,13 @@ inline void Foam::demCloud::contactBlockLoop
     typedef typename block::ops ops;
     typedef typename block::lanes lanes;
     typedef hertzHistoryBlockEvaluates<Kernel> blockLaw;
+    // (Instantiated for every kernel, called for the block laws)
+    static_assert
+    (
+        !blockLaw::value || blockLaw::separateIsNoOpUnbonded,
+        "a block law whose separate() acts on a contact without an intact"
+        " bond: call it for the open pairs of contactBlockLoop"
+    );
 
     vector* __restrict__ f = f_.data();
     vector* __restrict__ t = torque_.data();
@@ -656,9 +663,8 @@ inline void Foam::demCloud::contactBlockLoop
                 if (ops::distanceSqr(xs + q.oI, xs + q.oJ) >= q.cutSqr)
                 {
                     // The springs reset; separate() of a contact without
-                    // an intact bond does nothing in the block laws
-                    // (sjkr, noCohesion: kernelBase; cementedBond: only an
-                    // intact bond breaks), so it is not called
+                    // an intact bond does nothing in the block laws, so it
+                    // is not called (separateIsNoOpUnbonded, asserted)
                     neighbours_.resetSprings(pe[k]);
                     continue;
                 }

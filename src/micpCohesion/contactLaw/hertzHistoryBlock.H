@@ -87,11 +87,24 @@ SourceFiles
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+//- Is the cohesion kernel's separate() kernelBase's (nothing done)?
+template<class CohesionKernel>
+struct hertzHistorySeparateIsKernelBase
+:
+    public std::is_same
+    <
+        decltype(&CohesionKernel::separate),
+        decltype(&cohesionModel::kernelBase::separate)
+    >
+{};
+
 
 //- The hertzHistoryBlock::evaluates of a law whose contacts all have the
 //  material pair's SJKR pull (Cohesion) or none; InBlocks: in blocks at all
@@ -101,6 +114,10 @@ struct hertzHistoryBlockPull
     static constexpr bool value = InBlocks;
     static constexpr bool cohesion = Cohesion;
     static constexpr bool bonds = false;
+
+    //- Does separate() do nothing to a contact without an intact bond
+    //  (so the block loop need not call it)? The specialisations say
+    static constexpr bool separateIsNoOpUnbonded = false;
 
     template<class CohesionKernel>
     static bool available(const CohesionKernel&)
@@ -125,9 +142,11 @@ struct hertzHistoryBlockPull
 
 //- Which composed kernels the block evaluates: value; cohesion (an SJKR
 //  pull in some lanes); bonds (cementedBond: an intact bond is evaluated
-//  across a gap and breaks when open); available(cohesion kernel) at run
-//  time; the pull of a contact (chi, and whether there is one) by
-//  pull(cohesion kernel, c, h). None but the specialisations below.
+//  across a gap and breaks when open); separateIsNoOpUnbonded (the
+//  cohesion kernel's separate() leaves a contact without an intact bond
+//  as it is); available(cohesion kernel) at run time; the pull of a
+//  contact (chi, and whether there is one) by pull(cohesion kernel, c, h).
+//  None but the specialisations below.
 template<class Kernel>
 struct hertzHistoryBlockEvaluates
 :
@@ -870,7 +889,14 @@ struct hertzHistoryBlockEvaluates
 >
 :
     public hertzHistoryBlockPull<true, true>
-{};
+{
+    //- kernelBase's separate() (checked at compile time)
+    static constexpr bool separateIsNoOpUnbonded =
+        hertzHistorySeparateIsKernelBase
+        <
+            cohesionModels::sjkrKernel<cohesionModels::sjkr>
+        >::value;
+};
 
 template<>
 struct hertzHistoryBlockEvaluates
@@ -885,7 +911,14 @@ struct hertzHistoryBlockEvaluates
 >
 :
     public hertzHistoryBlockPull<true, false>
-{};
+{
+    //- kernelBase's separate() (checked at compile time)
+    static constexpr bool separateIsNoOpUnbonded =
+        hertzHistorySeparateIsKernelBase
+        <
+            cohesionModels::noCohesion::kernel
+        >::value;
+};
 
 //- cementedBond (cementedBond.H): the bond's SJKR pull while intact, else
 //  the healed SJKR pull or none (healed sjkr2: not in blocks)
@@ -905,6 +938,9 @@ struct hertzHistoryBlockEvaluates
     static constexpr bool value = true;
     static constexpr bool cohesion = true;
     static constexpr bool bonds = true;
+    //- cementedBond::kernel::separate breaks an intact bond only (unit
+    //  test hertzHistoryBlock.separateOfAnUnbondedContactIsANoOp)
+    static constexpr bool separateIsNoOpUnbonded = true;
     static bool available(const cohesionModels::cementedBond::kernel& k)
     {
         return k.healed != healedType::sjkr2;

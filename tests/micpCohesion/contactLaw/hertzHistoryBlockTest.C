@@ -44,9 +44,11 @@ Description
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <random>
 #include <type_traits>
+#include <vector>
 
 using namespace Foam;
 using namespace Foam::testContactLaws;
@@ -518,6 +520,85 @@ TEST(hertzHistoryBlock, sameBitsAsComposedKernelCementedBond)
     // (the material's chi) or without a pull
     compareBothWidths("cementedBond", false, "sjkr");
     compareBothWidths("cementedBond", false, "none");
+}
+
+
+// demCloud's block loop does not call separate() for a list pair without
+// an intact bond that is apart (hertzHistoryBlockEvaluates::
+// separateIsNoOpUnbonded, asserted there): every block law's separate()
+// leaves such a history as it is, every member bit for bit (random
+// nonzero members, bond none and broken). Shown to fail with
+// cementedBond::kernel::separate clearing the bond energy density of a
+// broken bond too (checked).
+// Running time: < 0.1 s.
+TEST(hertzHistoryBlock, separateOfAnUnbondedContactIsANoOp)
+{
+    const auto bitsOf = [](const contactHistory& h)
+    {
+        const scalar s[16] =
+        {
+            h.shearDisplacement.x(), h.shearDisplacement.y(),
+            h.shearDisplacement.z(),
+            h.rollingTorque.x(), h.rollingTorque.y(), h.rollingTorque.z(),
+            h.bondCohesionEnergyDensity,
+            h.bondShearForce.x(), h.bondShearForce.y(), h.bondShearForce.z(),
+            h.bondBendingMoment.x(), h.bondBendingMoment.y(),
+            h.bondBendingMoment.z(),
+            h.bondNormalForce, h.bondTwistingMoment,
+            scalar(label(h.bond))
+        };
+        std::vector<unsigned char> b(sizeof(s));
+        std::memcpy(b.data(), s, sizeof(s));
+        return b;
+    };
+
+    std::mt19937 gen(31);
+    std::uniform_real_distribution<scalar> u(-1, 1);
+    label nChecked = 0;
+    for
+    (
+        const auto& model
+      : std::vector<std::pair<std::string, std::string>>
+        {
+            {"sjkr", "none"}, {"none", "none"},
+            {"cementedBond", "sjkr"}, {"cementedBond", "none"}
+        }
+    )
+    {
+        const contactLaw law(lawDict(model.first, false, model.second));
+        law.visit
+        (
+            [&](const auto& kernel)
+            {
+                typedef typename std::decay<decltype(kernel)>::type kType;
+                typedef hertzHistoryBlockEvaluates<kType> blockLaw;
+                ASSERT_TRUE(blockLaw::value) << model.first;
+                EXPECT_TRUE(blockLaw::separateIsNoOpUnbonded) << model.first;
+                for (label trial = 0; trial < 200; ++trial)
+                {
+                    contactHistory h;
+                    h.shearDisplacement = vector(u(gen), u(gen), u(gen));
+                    h.rollingTorque = vector(u(gen), u(gen), u(gen));
+                    h.bondCohesionEnergyDensity = 1e4*(1 + u(gen));
+                    h.bondShearForce = vector(u(gen), u(gen), u(gen));
+                    h.bondBendingMoment = vector(u(gen), u(gen), u(gen));
+                    h.bondNormalForce = u(gen);
+                    h.bondTwistingMoment = u(gen);
+                    h.bond =
+                        trial % 2
+                      ? contactHistory::bondState::broken
+                      : contactHistory::bondState::none;
+                    contactHistory after(h);
+                    kernel.cohesion().separate(after);
+                    EXPECT_TRUE(bitsOf(after) == bitsOf(h))
+                        << model.first << " healed " << model.second
+                        << " trial " << trial;
+                    ++nChecked;
+                }
+            }
+        );
+    }
+    EXPECT_EQ(nChecked, 800);
 }
 
 
