@@ -254,4 +254,149 @@ TEST(neighbourList, splitHistoryTravelsWithItsPairs)
 }
 
 
+
+// neighbourList::resetSprings(pairEntry&) leaves a pair's whole history as
+// contactHistory::resetSprings leaves it (the reference): the spring (hot)
+// and the rolling torque (cold) zeroed, every other member as it was, for
+// bonded, unbonded and default pairs. Shown to fail with the cold rolling
+// torque left as it was (checked).
+// Running time: < 0.1 s.
+TEST(neighbourList, resetSpringsAsTheReference)
+{
+    const contactMaterials mat(materialsDict());
+    const demWalls walls(dictionary::null, mat, nullptr);
+    Random rnd(41);
+    const label n = 200;
+    List<vector> x(n);
+    List<scalar> d(n);
+    const List<bool> frozen(n, false);
+    testClouds::randomBed(rnd, x, d);
+    neighbourList list;
+    list.build(x, d, frozen, labelList(), walls, 1e-4);
+    ASSERT_GT(list.pairs().size(), 50);
+
+    label nRolling = 0;
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        contactHistory expected(pairTestHistory(p.i, p.j));
+        list.setHistory(p, expected);
+        nRolling += (expected.rollingTorque != vector::zero);
+        expected.resetSprings();
+        list.resetSprings(p);
+        EXPECT_TRUE(sameHistory(list.history(p), expected))
+            << "pair " << p.i << " " << p.j;
+    }
+    EXPECT_GT(nRolling, 20);
+}
+
+
+// A history written after the list's storage was remapped (a reorder, a
+// compaction, a rebuild) is read back as written and leaves every other
+// pair's as it was: no two pairs share a cold entry. The histories before
+// the remap have equal cold parts (three kinds), the ones written after
+// are all different (default ones among them, written into cold entries).
+// Shown to fail with compactCold sharing one entry between consecutive
+// pairs with equal cold parts, and with setHistory not writing the cold
+// part of a pair that has an entry (checked).
+// Running time: < 0.1 s.
+TEST(neighbourList, historyWrittenAfterARemap)
+{
+    const contactMaterials mat(materialsDict());
+    const demWalls walls(dictionary::null, mat, nullptr);
+    Random rnd(43);
+    const label n = 300;
+    const scalar skin = 1e-4;
+    List<vector> x(n);
+    List<scalar> d(n);
+    const List<bool> frozen(n, false);
+    testClouds::randomBed(rnd, x, d);
+    neighbourList list;
+    list.build(x, d, frozen, labelList(), walls, skin);
+    ASSERT_GT(list.pairs().size(), 100);
+
+    // Equal cold parts: the rolling torque (and a bond) of one of three
+    // kinds, the spring the pair's own
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        contactHistory h;
+        h.shearDisplacement = vector(p.i, p.j, 1);
+        const label kind = (p.i*7 + p.j) % 3;
+        if (kind < 2)
+        {
+            h.rollingTorque = vector(kind + 1, 0.5, -0.25);
+        }
+        if (kind == 0)
+        {
+            h.bond = contactHistory::bondState::broken;
+            h.bondNormalForce = 3;
+        }
+        list.setHistory(p, h);
+    }
+
+    // The remaps: a reorder (every pair's grains renumbered, some turned
+    // round) and a compaction (every fifth grain removed)
+    labelList newToOld(identity(n));
+    for (label i = n - 1; i > 0; --i)
+    {
+        std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
+    }
+    labelList oldToNew(n);
+    forAll(newToOld, i)
+    {
+        oldToNew[newToOld[i]] = i;
+    }
+    list.permute(oldToNew);
+    List<vector> x1(n);
+    List<scalar> d1(n);
+    forAll(x, i)
+    {
+        x1[oldToNew[i]] = x[i];
+        d1[oldToNew[i]] = d[i];
+    }
+    labelList keep(n, -1);
+    label nNew = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (i % 5)
+        {
+            keep[i] = nNew++;
+        }
+    }
+    list.compact(keep, nNew);
+    List<vector> x2(nNew);
+    List<scalar> d2(nNew);
+    forAll(keep, i)
+    {
+        if (keep[i] >= 0)
+        {
+            x2[keep[i]] = x1[i];
+            d2[keep[i]] = d1[i];
+        }
+    }
+
+    // Written after the remap: every pair's own history (every third one
+    // default, into whatever entry the pair has)
+    std::map<pairKey, contactHistory> written;
+    label nDefault = 0;
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        const contactHistory h
+        (
+            (p.i + 2*p.j) % 3 == 0
+          ? contactHistory()
+          : pairTestHistory(p.i + 1000, p.j + 2000)
+        );
+        nDefault += sameHistory(h, contactHistory());
+        list.setHistory(p, h);
+        written[pairKey(p.i, p.j)] = h;
+    }
+    EXPECT_GT(nDefault, 10);
+    expectHistories(list, written, "written after the remap");
+
+    // A rebuild (no grain moved) carries them as written
+    list.build(x2, d2, List<bool>(nNew, false), labelList(), walls, skin);
+    expectHistories(list, written, "rebuild after the writes");
+}
+
+
 // ************************************************************************* //
