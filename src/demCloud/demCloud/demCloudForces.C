@@ -34,9 +34,14 @@ Description
     it), four at a time (contactBlocksAvx2, compiled for target "avx2"
     without FMA): hertzHistoryBlockLanes, the same operations per lane, so
     the same numbers as the composed kernel at either width; the forces
-    are added in the pairs' order. The grain-wall loop with the same
-    laws likewise (wallBlockLoop, wallBlocksAvx2: the walls' points and
-    normals found pair by pair, hertzHistoryBlockLanes::evaluateWall).
+    are added in the pairs' order. A lane's grain data are loaded as rows
+    of three doubles and transposed into lanes (hertzHistoryLanes::gather3,
+    gather3Difference, gather4), and a block whose lanes are all in
+    contact is added to the grain arrays from the registers (lane<L>,
+    addTo, subtractFrom, store: the per-component sums of Foam::vector,
+    lane after lane). The grain-wall loop with the same laws likewise
+    (wallBlockLoop, wallBlocksAvx2: the walls' points and normals found
+    pair by pair, hertzHistoryBlockLanes::evaluateWall).
     Any other law, or contactBlocks false, is the plain loop of the
     composed kernel (pairContact and the plain wall loop). Over 500
     lines: the loops are templates of the kernel instantiated here.
@@ -47,8 +52,6 @@ Description
 #include "contactGeometry.H"
 #include "contactForce.H"
 #include "hertzHistoryBlock.H"
-
-#include <type_traits>
 
 // The four-lane block's vectors (32 bytes) pass between inline functions
 // that are all inlined into contactBlocksAvx2 (target "avx2", flatten):
@@ -136,28 +139,6 @@ inline void gatherLaw
     );
     in.cohesive = ops::gatherMask([&](label l){ return coh[l]; });
 }
-
-
-//- f(std::integral_constant<int, L>()) for L = First, ..., Width - 1 (a
-//  block's lanes unrolled, each lane's number a constant)
-template<int First, int Width>
-struct forLanes
-{
-    template<class F>
-    static inline void run(const F& f)
-    {
-        f(std::integral_constant<int, First>());
-        forLanes<First + 1, Width>::run(f);
-    }
-};
-
-template<int Width>
-struct forLanes<Width, Width>
-{
-    template<class F>
-    static inline void run(const F&)
-    {}
-};
 
 
 //- The wall point and normal of a grain-wall list pair, in the list's
@@ -359,7 +340,7 @@ inline void wallBlockLoop
             {
                 // A whole block in contact: each lane's results from the
                 // registers (lane<L>), the same sums in the pairs' order
-                forLanes<0, Width>::run
+                hertzHistoryLaneLoop<0, Width>::run
                 (
                     [&](const auto lc)
                     {
@@ -759,7 +740,7 @@ inline void Foam::demCloud::contactBlockLoop
             {
                 // A whole block in contact: each lane's results from the
                 // registers (lane<L>), the same sums in the pairs' order
-                forLanes<0, Width>::run
+                hertzHistoryLaneLoop<0, Width>::run
                 (
                     [&](const auto lc)
                     {

@@ -27,6 +27,12 @@ Description
     normal and the centre's distance along it given, R* = R_i, m* = m_i,
     no spin of the wall, the SJKR area of a plane); both share law().
 
+    The lanes' gathers and scatters (hertzHistoryLanes: gather3,
+    gather3Difference, gather4, load, lane<L>; hertzHistoryLaneVectors:
+    addTo, subtractFrom, store, distanceSqr) move doubles or do the one
+    operation per component of the scalar code, so they change no bit
+    (unit test hertzHistoryLanesTest).
+
     Two widths: hertzHistoryBlock (2 lanes, 16-byte vectors: SSE2, the
     x86-64 baseline, so any x86-64 processor; elsewhere plain code) and
     hertzHistoryBlockAvx2 (4 lanes, 32-byte vectors, x86-64 GCC or clang
@@ -249,6 +255,28 @@ struct hertzHistoryLaneVectors
         return (dx*dx + dy*dy) + dz*dz;
     }
     #endif
+};
+
+
+//- f(std::integral_constant<int, L>()) for L = First, ..., Width - 1: a
+//  block's lanes unrolled, each lane's number a constant (for lane<L>)
+template<int First, int Width>
+struct hertzHistoryLaneLoop
+{
+    template<class F>
+    static inline void run(const F& f)
+    {
+        f(std::integral_constant<int, First>());
+        hertzHistoryLaneLoop<First + 1, Width>::run(f);
+    }
+};
+
+template<int Width>
+struct hertzHistoryLaneLoop<Width, Width>
+{
+    template<class F>
+    static inline void run(const F&)
+    {}
 };
 
 

@@ -50,27 +50,6 @@ std::uint64_t bits(const scalar s)
 }
 
 
-//- f(std::integral_constant<int, L>()) for L = First, ..., Width - 1
-template<int First, int Width>
-struct eachLane
-{
-    template<class F>
-    static void run(const F& f)
-    {
-        f(std::integral_constant<int, First>());
-        eachLane<First + 1, Width>::run(f);
-    }
-};
-
-template<int Width>
-struct eachLane<Width, Width>
-{
-    template<class F>
-    static void run(const F&)
-    {}
-};
-
-
 //- Every operation once on the rows starting at a[o[l]], b[o[l]] (l <
 //  Width): the number of doubles that differ from the one-at-a-time ones
 template<int Width>
@@ -115,7 +94,7 @@ inline int checkLanes
 
     // Lane L's 3-vector of r3 added to, subtracted from and stored into
     // the sums (rows 3 L .. 3 L + 2 and 3 (L + Width) ...)
-    eachLane<0, Width>::run
+    hertzHistoryLaneLoop<0, Width>::run
     (
         [&](const auto lc)
         {
