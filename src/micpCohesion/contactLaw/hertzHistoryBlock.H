@@ -497,7 +497,10 @@ struct hertzHistoryLanes<4>
     HERTZHISTORYBLOCK_TARGET_AVX2
     static inline void gather3(const P& p, lanes r[3])
     {
-        const __m256d a[4] = {load3(p(0)), load3(p(1)), load3(p(2)), load3(p(3))};
+        const __m256d a[4] =
+        {
+            load3(p(0)), load3(p(1)), load3(p(2)), load3(p(3))
+        };
         transpose(a, r, 3);
     }
 

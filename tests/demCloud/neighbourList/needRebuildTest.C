@@ -21,11 +21,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "neighbourList.H"
-#include "demWalls.H"
-#include "contactMaterials.H"
 #include "neighbourListTestMaterials.H"
-#include "Random.H"
 
 #undef Log
 #include <gtest/gtest.h>
@@ -60,20 +56,14 @@ bool movedFar(const UList<vector>& x, const UList<vector>& x0, scalar skin)
 // Running time: < 0.1 s.
 TEST(neighbourList, needRebuildAsItsDefinition)
 {
-    const contactMaterials mat(testClouds::materialsDict());
-    const demWalls walls(dictionary::null, mat, nullptr);
-
-    Random rnd(17);
     const label n = 83;
     const scalar skin = 1e-4;
     const scalar h = 0.5*skin;
-    List<vector> x0(n);
-    List<scalar> d(n);
-    const List<bool> frozen(n, false);
-    testClouds::randomBed(rnd, x0, d);
-
-    neighbourList list;
-    list.build(x0, d, frozen, labelList(), walls, skin);
+    testClouds::randomBedList bed(17, n, skin);
+    const neighbourList& list = bed.list;
+    const demWalls& walls = bed.walls;
+    const List<vector>& x0 = bed.x;
+    Random& rnd = bed.rnd;
     EXPECT_FALSE(list.needRebuild(x0, walls, skin));
 
     // One grain moved along one component: 0.999999 h, h, 1.000001 h

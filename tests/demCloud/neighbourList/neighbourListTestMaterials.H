@@ -11,8 +11,9 @@ License
 
 Description
     Helper of the neighbourList unit tests: the contact materials sand and
-    wall (the same elastic and friction constants; no cohesion), and a
-    dense random bed (grains of 0.6-0.85 mm in a 6 x 6 x 3 mm box).
+    wall (the same elastic and friction constants; no cohesion), a dense
+    random bed (grains of 0.6-0.85 mm in a 6 x 6 x 3 mm box) and such a
+    bed with its neighbour list (randomBedList).
 
 \*---------------------------------------------------------------------------*/
 
@@ -24,6 +25,9 @@ Description
 #include "Random.H"
 #include "vector.H"
 #include "List.H"
+#include "contactMaterials.H"
+#include "demWalls.H"
+#include "neighbourList.H"
 
 namespace Foam
 {
@@ -58,6 +62,33 @@ inline void randomBed(Random& rnd, List<vector>& x, List<scalar>& d)
         d[i] = 0.6e-3 + 0.25e-3*rnd.sample01<scalar>();
     }
 }
+
+
+//- A random bed of n grains (randomBed), the test's materials, no walls,
+//  and its neighbour list built with skin; rnd goes on from the bed
+struct randomBedList
+{
+    Random rnd;
+    contactMaterials mat;
+    demWalls walls;
+    List<vector> x;
+    List<scalar> d;
+    List<bool> frozen;
+    neighbourList list;
+
+    randomBedList(const label seed, const label n, const scalar skin)
+    :
+        rnd(seed),
+        mat(materialsDict()),
+        walls(dictionary::null, mat, nullptr),
+        x(n),
+        d(n),
+        frozen(n, false)
+    {
+        randomBed(rnd, x, d);
+        list.build(x, d, frozen, labelList(), walls, skin);
+    }
+};
 
 } // End namespace testClouds
 } // End namespace Foam

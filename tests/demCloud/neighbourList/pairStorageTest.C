@@ -61,6 +61,24 @@ std::map<pairKey, contactHistory> histories(const neighbourList& list)
     return h;
 }
 
+//- A random reordering of n grains (Fisher-Yates): grain i becomes
+//  oldToNew[i]
+labelList randomOldToNew(Random& rnd, const label n)
+{
+    labelList newToOld(identity(n));
+    for (label i = n - 1; i > 0; --i)
+    {
+        std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
+    }
+    labelList oldToNew(n);
+    forAll(newToOld, i)
+    {
+        oldToNew[newToOld[i]] = i;
+    }
+    return oldToNew;
+}
+
+
 //- Every pair of the list has the expected history, bit for bit
 void expectHistories
 (
@@ -182,16 +200,7 @@ TEST(neighbourList, splitHistoryTravelsWithItsPairs)
     // Reorder: a random permutation; a pair turned round gets the
     // reference flipHistory of its whole history
     {
-        labelList newToOld(identity(n));
-        for (label i = n - 1; i > 0; --i)
-        {
-            std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
-        }
-        labelList oldToNew(n);
-        forAll(newToOld, i)
-        {
-            oldToNew[newToOld[i]] = i;
-        }
+        const labelList oldToNew(randomOldToNew(rnd, n));
         std::map<pairKey, contactHistory> next;
         label nFlipped = 0, nDefaultFlipped = 0;
         for (const auto& e : expected)
@@ -263,16 +272,8 @@ TEST(neighbourList, splitHistoryTravelsWithItsPairs)
 // Running time: < 0.1 s.
 TEST(neighbourList, resetSpringsAsTheReference)
 {
-    const contactMaterials mat(materialsDict());
-    const demWalls walls(dictionary::null, mat, nullptr);
-    Random rnd(41);
-    const label n = 200;
-    List<vector> x(n);
-    List<scalar> d(n);
-    const List<bool> frozen(n, false);
-    testClouds::randomBed(rnd, x, d);
-    neighbourList list;
-    list.build(x, d, frozen, labelList(), walls, 1e-4);
+    testClouds::randomBedList bed(41, 200, 1e-4);
+    neighbourList& list = bed.list;
     ASSERT_GT(list.pairs().size(), 50);
 
     label nRolling = 0;
@@ -301,17 +302,13 @@ TEST(neighbourList, resetSpringsAsTheReference)
 // Running time: < 0.1 s.
 TEST(neighbourList, historyWrittenAfterARemap)
 {
-    const contactMaterials mat(materialsDict());
-    const demWalls walls(dictionary::null, mat, nullptr);
-    Random rnd(43);
     const label n = 300;
     const scalar skin = 1e-4;
-    List<vector> x(n);
-    List<scalar> d(n);
-    const List<bool> frozen(n, false);
-    testClouds::randomBed(rnd, x, d);
-    neighbourList list;
-    list.build(x, d, frozen, labelList(), walls, skin);
+    testClouds::randomBedList bed(43, n, skin);
+    neighbourList& list = bed.list;
+    Random& rnd = bed.rnd;
+    const List<vector>& x = bed.x;
+    const List<scalar>& d = bed.d;
     ASSERT_GT(list.pairs().size(), 100);
 
     // Equal cold parts: the rolling torque (and a bond) of one of three
@@ -335,16 +332,7 @@ TEST(neighbourList, historyWrittenAfterARemap)
 
     // The remaps: a reorder (every pair's grains renumbered, some turned
     // round) and a compaction (every fifth grain removed)
-    labelList newToOld(identity(n));
-    for (label i = n - 1; i > 0; --i)
-    {
-        std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
-    }
-    labelList oldToNew(n);
-    forAll(newToOld, i)
-    {
-        oldToNew[newToOld[i]] = i;
-    }
+    const labelList oldToNew(randomOldToNew(rnd, n));
     list.permute(oldToNew);
     List<vector> x1(n);
     List<scalar> d1(n);
@@ -394,7 +382,7 @@ TEST(neighbourList, historyWrittenAfterARemap)
     expectHistories(list, written, "written after the remap");
 
     // A rebuild (no grain moved) carries them as written
-    list.build(x2, d2, List<bool>(nNew, false), labelList(), walls, skin);
+    list.build(x2, d2, List<bool>(nNew, false), labelList(), bed.walls, skin);
     expectHistories(list, written, "rebuild after the writes");
 }
 
