@@ -61,6 +61,24 @@ std::map<pairKey, contactHistory> histories(const neighbourList& list)
     return h;
 }
 
+//- A random reordering of n grains (Fisher-Yates): grain i becomes
+//  oldToNew[i]
+labelList randomOldToNew(Random& rnd, const label n)
+{
+    labelList newToOld(identity(n));
+    for (label i = n - 1; i > 0; --i)
+    {
+        std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
+    }
+    labelList oldToNew(n);
+    forAll(newToOld, i)
+    {
+        oldToNew[newToOld[i]] = i;
+    }
+    return oldToNew;
+}
+
+
 //- Every pair of the list has the expected history, bit for bit
 void expectHistories
 (
@@ -182,16 +200,7 @@ TEST(neighbourList, splitHistoryTravelsWithItsPairs)
     // Reorder: a random permutation; a pair turned round gets the
     // reference flipHistory of its whole history
     {
-        labelList newToOld(identity(n));
-        for (label i = n - 1; i > 0; --i)
-        {
-            std::swap(newToOld[i], newToOld[rnd.position<label>(0, i)]);
-        }
-        labelList oldToNew(n);
-        forAll(newToOld, i)
-        {
-            oldToNew[newToOld[i]] = i;
-        }
+        const labelList oldToNew(randomOldToNew(rnd, n));
         std::map<pairKey, contactHistory> next;
         label nFlipped = 0, nDefaultFlipped = 0;
         for (const auto& e : expected)
@@ -251,6 +260,130 @@ TEST(neighbourList, splitHistoryTravelsWithItsPairs)
         list.compact(oldToNew, nNew);
         expectHistories(list, next, "compact");
     }
+}
+
+
+
+// neighbourList::resetSprings(pairEntry&) leaves a pair's whole history as
+// contactHistory::resetSprings leaves it (the reference): the spring (hot)
+// and the rolling torque (cold) zeroed, every other member as it was, for
+// bonded, unbonded and default pairs. Shown to fail with the cold rolling
+// torque left as it was (checked).
+// Running time: < 0.1 s.
+TEST(neighbourList, resetSpringsAsTheReference)
+{
+    testClouds::randomBedList bed(41, 200, 1e-4);
+    neighbourList& list = bed.list;
+    ASSERT_GT(list.pairs().size(), 50);
+
+    label nRolling = 0;
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        contactHistory expected(pairTestHistory(p.i, p.j));
+        list.setHistory(p, expected);
+        nRolling += (expected.rollingTorque != vector::zero);
+        expected.resetSprings();
+        list.resetSprings(p);
+        EXPECT_TRUE(sameHistory(list.history(p), expected))
+            << "pair " << p.i << " " << p.j;
+    }
+    EXPECT_GT(nRolling, 20);
+}
+
+
+// A history written after the list's storage was remapped (a reorder, a
+// compaction, a rebuild) is read back as written and leaves every other
+// pair's as it was: no two pairs share a cold entry. The histories before
+// the remap have equal cold parts (three kinds), the ones written after
+// are all different (default ones among them, written into cold entries).
+// Shown to fail with compactCold sharing one entry between consecutive
+// pairs with equal cold parts, and with setHistory not writing the cold
+// part of a pair that has an entry (checked).
+// Running time: < 0.1 s.
+TEST(neighbourList, historyWrittenAfterARemap)
+{
+    const label n = 300;
+    const scalar skin = 1e-4;
+    testClouds::randomBedList bed(43, n, skin);
+    neighbourList& list = bed.list;
+    Random& rnd = bed.rnd;
+    const List<vector>& x = bed.x;
+    const List<scalar>& d = bed.d;
+    ASSERT_GT(list.pairs().size(), 100);
+
+    // Equal cold parts: the rolling torque (and a bond) of one of three
+    // kinds, the spring the pair's own
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        contactHistory h;
+        h.shearDisplacement = vector(p.i, p.j, 1);
+        const label kind = (p.i*7 + p.j) % 3;
+        if (kind < 2)
+        {
+            h.rollingTorque = vector(kind + 1, 0.5, -0.25);
+        }
+        if (kind == 0)
+        {
+            h.bond = contactHistory::bondState::broken;
+            h.bondNormalForce = 3;
+        }
+        list.setHistory(p, h);
+    }
+
+    // The remaps: a reorder (every pair's grains renumbered, some turned
+    // round) and a compaction (every fifth grain removed)
+    const labelList oldToNew(randomOldToNew(rnd, n));
+    list.permute(oldToNew);
+    List<vector> x1(n);
+    List<scalar> d1(n);
+    forAll(x, i)
+    {
+        x1[oldToNew[i]] = x[i];
+        d1[oldToNew[i]] = d[i];
+    }
+    labelList keep(n, -1);
+    label nNew = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (i % 5)
+        {
+            keep[i] = nNew++;
+        }
+    }
+    list.compact(keep, nNew);
+    List<vector> x2(nNew);
+    List<scalar> d2(nNew);
+    forAll(keep, i)
+    {
+        if (keep[i] >= 0)
+        {
+            x2[keep[i]] = x1[i];
+            d2[keep[i]] = d1[i];
+        }
+    }
+
+    // Written after the remap: every pair's own history (every third one
+    // default, into whatever entry the pair has)
+    std::map<pairKey, contactHistory> written;
+    label nDefault = 0;
+    for (neighbourList::pairEntry& p : list.pairs())
+    {
+        const contactHistory h
+        (
+            (p.i + 2*p.j) % 3 == 0
+          ? contactHistory()
+          : pairTestHistory(p.i + 1000, p.j + 2000)
+        );
+        nDefault += sameHistory(h, contactHistory());
+        list.setHistory(p, h);
+        written[pairKey(p.i, p.j)] = h;
+    }
+    EXPECT_GT(nDefault, 10);
+    expectHistories(list, written, "written after the remap");
+
+    // A rebuild (no grain moved) carries them as written
+    list.build(x2, d2, List<bool>(nNew, false), labelList(), bed.walls, skin);
+    expectHistories(list, written, "rebuild after the writes");
 }
 
 
